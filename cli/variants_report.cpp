@@ -27,6 +27,18 @@ std::vector<std::string> keywordLines(const VariantSet& set) {
   return lines;
 }
 
+// "N keyword variants used in scene:" and one line per variant, in order of first use.
+std::string usedInScene(const CollectedShader* use, size_t passIndex) {
+  std::vector<std::string> lines;
+  if (use)
+    for (const CollectedVariant& v : use->variants)
+      if (v.pass == passIndex) lines.push_back(variants::describeKeywordNames(v.keywords));
+  const size_t n = lines.size();
+  std::string out = std::to_string(n) + (n == 1 ? " keyword variant used in scene:\n" : " keyword variants used in scene:\n");
+  for (const std::string& line : lines) out += line + "\n";
+  return out;
+}
+
 const char* passKindName(shaderlab::PassKind kind) {
   switch (kind) {
     case shaderlab::PassKind::Use: return "use";
@@ -94,6 +106,10 @@ std::string formatVariantsText(const ShaderReport& report) {
       continue;
     }
     for (const std::string& line : keywordLines(set)) out += line + "\n";
+    if (report.scenesGiven) {
+      out += usedInScene(report.sceneUse, entry.index);
+      continue;
+    }
     const size_t n = set.variants.size();
     out += std::to_string(n) + (n == 1 ? " keyword variant.\n" : " keyword variants.\n");
   }

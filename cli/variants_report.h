@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "prism/compiler/shader_variants.h"
+#include "prism/compiler/variant_collection.h"
 #include "prism/compiler/shaderlab/ast.h"
 
 namespace prism::cli {
@@ -19,10 +20,16 @@ struct ShaderReport {
   std::unique_ptr<shaderlab::Shader> shader;  // null when the file did not parse
   std::vector<PassVariants> passes;          // point into *shader
   DiagnosticList diagnostics;
+  // With `prism variants --scene`: what the scenes draw this shader with
+  // (null when they do not use it).
+  bool scenesGiven = false;
+  const CollectedShader* sceneUse = nullptr;
 };
 
 // The seed's §4.1 format: "// Total snippets: N", then per program pass a
-// separator, "// Snippet #i platforms ffffffff:" and its variants.
+// separator, "// Snippet #i platforms ffffffff:" and its variants; with
+// scenes, "N keyword variants used in scene:" and each one used instead of
+// the variant count.
 std::string formatVariantsText(const ShaderReport& report);
 
 // {"shader", "file", "passes": [...], "diagnostics": [...]}; at most

@@ -24,6 +24,9 @@ add_library(prism_compiler
   src/manifest.cpp
   src/compile_cache.cpp
   src/compile_pipeline.cpp
+  src/json_document.cpp
+  src/variant_collection.cpp
+  src/variant_stripping.cpp
 )
 target_include_directories(prism_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(prism_compiler PRIVATE

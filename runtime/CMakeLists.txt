@@ -19,6 +19,7 @@ add_library(prism_runtime
   src/uniform_writer.cpp
   src/renderer.cpp
   src/image_compare.cpp
+  src/variant_collector.cpp
 )
 target_include_directories(prism_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(prism_runtime

@@ -35,6 +35,9 @@ options:
   --cache DIR                  compile cache folder (default $XDG_CACHE_HOME/prism or ~/.cache/prism)
   --no-cache                   compile everything, read and write no cache
   --max-variants N             refuse a pass with more than N variants (default 65536)
+  --collection FILE            compile only the variants this collection (prism collect) names;
+                               the others are stripped (repeatable: the union)
+  --always-include FILE        a collection whose variants are kept as well (repeatable)
   --json                       print statistics as JSON
   --diagnostics-format FORMAT  text (default) or json, for messages on stderr
   -h, --help                   show this help
@@ -73,7 +76,7 @@ int runCompileCommand(const std::vector<std::string>& args) {
       args,
       {{"o", true}, {"output", true}, {"I", true, true}, {"j", true}, {"jobs", true}, {"O", true, false, true},
        {"optimize", true}, {"strip-debug"}, {"color-space", true}, {"emit", true}, {"cache", true}, {"no-cache"},
-       {"max-variants", true}, {"json"}, {"diagnostics-format", true}, {"help"}, {"h"}},
+       {"max-variants", true}, {"collection", true, true}, {"always-include", true, true}, {"json"}, {"diagnostics-format", true}, {"help"}, {"h"}},
       error);
   if (!parsed) return usageError(error);
   if (parsed->has("help") || parsed->has("h")) {
@@ -126,6 +129,20 @@ int runCompileCommand(const std::vector<std::string>& args) {
     if (!parseDiagnosticsFormat(*text, format)) return usageError("--diagnostics-format is text or json, got '" + *text + "'");
   const bool json = parsed->has("json");
 
+  DiagnosticList setup;
+  for (const char* option : {"collection", "always-include"})
+    for (const std::string& path : parsed->values(option)) {
+      auto collection = readCollection(path, setup);
+      if (!collection) continue;
+      if (!options.keepOnly) options.keepOnly.emplace();
+      options.keepOnly->merge(*collection);
+      options.keepOnlyFiles.push_back(path);
+    }
+  if (setup.hasErrors()) {
+    writeDiagnostics(std::cerr, setup, format);
+    return kExitInputErrors;
+  }
+
   ProgressBar progress(!json && isatty(STDERR_FILENO));
   options.progress = [&](size_t done, size_t total) { progress.update(done, total); };
 
@@ -146,6 +163,7 @@ int runCompileCommand(const std::vector<std::string>& args) {
                      {"manifest", *output + "/" + manifestFileName(path)},
                      {"upToDate", built->upToDate},
                      {"variants", s.variants},
+                     {"strippedVariants", s.strippedVariants},
                      {"stagePrograms", s.stagePrograms},
                      {"uniqueStagePrograms", s.uniqueStagePrograms},
                      {"compiled", s.compiled},
@@ -158,7 +176,9 @@ int runCompileCommand(const std::vector<std::string>& args) {
     if (!json && built->upToDate) {
       std::cout << path << ": up to date -> " << *output << "/" << manifestFileName(path) << "\n";
     } else if (!json) {
-      std::cout << path << ": " << s.variants << " variants, " << s.uniqueStagePrograms << " unique stage programs ("
+      std::cout << path << ": " << s.variants << " variants";
+      if (options.keepOnly) std::cout << " (" << s.strippedVariants << " stripped)";
+      std::cout << ", " << s.uniqueStagePrograms << " unique stage programs ("
                 << s.compiled << " compiled, " << s.cacheHits << " from cache), " << s.blobs << " blobs, " << s.bytes
                 << " bytes -> " << *output << "/" << manifestFileName(path) << "\n";
     }

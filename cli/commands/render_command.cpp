@@ -27,7 +27,8 @@ options:
                                without it, shaders compile on the fly
   -I DIR                       include folder for compiling on the fly (repeatable)
   --device NAME|INDEX          the Vulkan device (default: lavapipe, else the first)
-  --strict-variants            a missing variant is an error naming shader, pass and keywords
+  --allow-fallback             draw the closest variant where the exact one is missing (reported
+                               in the statistics); without it a missing variant is an error
   --no-batching                turn dynamic batching off
   --float                      render into an RGBA32F target (the PNG is still 8-bit)
   --frame-debug DIR            one PNG per draw call (the target after it) and draws.json
@@ -103,7 +104,7 @@ int runRenderCommand(const std::vector<std::string>& args) {
   std::string error;
   const auto parsed = parseArguments(args,
                                      {{"o", true}, {"output", true}, {"manifest", true}, {"I", true, true},
-                                      {"device", true}, {"strict-variants"}, {"no-batching"}, {"float"},
+                                      {"device", true}, {"allow-fallback"}, {"no-batching"}, {"float"},
                                       {"frame-debug", true}, {"stats"}, {"json"}, {"diagnostics-format", true},
                                       {"help"}, {"h"}},
                                      error);
@@ -125,7 +126,7 @@ int runRenderCommand(const std::vector<std::string>& args) {
   options.compile.includes.includeDirs = parsed->values("I");
   options.compile.includes.shaderlibDir = IncludeResolver::defaultShaderlibDir();
   options.device.device = parsed->value("device").value_or("");
-  options.plan.strictVariants = parsed->has("strict-variants");
+  options.plan.allowFallback = parsed->has("allow-fallback");
   options.plan.dynamicBatching = !parsed->has("no-batching");
   options.floatTarget = parsed->has("float");
   const auto frameDebug = parsed->value("frame-debug");

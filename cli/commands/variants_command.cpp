@@ -9,6 +9,7 @@
 #include "../variants_report.h"
 #include "commands.h"
 #include "prism/compiler/shaderlab/parser.h"
+#include "prism/runtime/variant_collector.h"
 
 namespace prism::cli {
 namespace {
@@ -22,6 +23,8 @@ options:
   --json                       print a JSON report instead of text
   --max-variants N             refuse a pass with more than N variants (default 65536)
   --list-limit N               list at most N variants per pass in JSON (default 4096)
+  --scene FILE                 list the variants this scene draws with (repeatable): the
+                               snippet's "N keyword variants used in scene:" section
   --shortcuts FILE             add keyword shortcuts from FILE (repeatable; format in docs/KEYWORDS.md)
   -I DIR                       add an include folder: pragmas in included files count (repeatable)
   --diagnostics-format FORMAT  text (default) or json, for messages on stderr
@@ -47,7 +50,7 @@ int runVariantsCommand(const std::vector<std::string>& args) {
   std::string error;
   const auto parsed = parseArguments(args,
                                      {{"json"}, {"max-variants", true}, {"list-limit", true},
-                                      {"shortcuts", true, true}, {"I", true, true}, {"diagnostics-format", true},
+                                      {"shortcuts", true, true}, {"scene", true, true}, {"I", true, true}, {"diagnostics-format", true},
                                       {"help"}, {"h"}},
                                      error);
   if (!parsed) return usageError(error);
@@ -83,16 +86,26 @@ int runVariantsCommand(const std::vector<std::string>& args) {
     else
       shortcuts.load(text, path, setup);
   }
-  if (setup.hasErrors()) {
-    writeDiagnostics(std::cerr, setup, format);
-    return kExitInputErrors;
-  }
-
   IncludeResolver resolver;
   resolver.includeDirs = parsed->values("I");
   resolver.shaderlibDir = IncludeResolver::defaultShaderlibDir();
   SourceFileCache files;
   const IncludeContext includes{resolver, files, true};
+
+  // The scenes' variants, by the renderer's own selection.
+  std::optional<VariantCollection> sceneUse;
+  if (parsed->has("scene")) {
+    std::vector<scene::Scene> scenes;
+    for (const std::string& path : parsed->values("scene"))
+      if (auto scene = scene::loadScene(path, setup)) scenes.push_back(std::move(*scene));
+    CompileOptions options;
+    options.includes = resolver;
+    options.expansion = expansion;
+    options.shortcuts = &shortcuts;
+    if (!setup.hasErrors()) sceneUse = runtime::collectSceneVariants(scenes, options, setup);
+  }
+  if (!setup.empty()) writeDiagnostics(std::cerr, setup, format);
+  if (setup.hasErrors()) return kExitInputErrors;
 
   std::vector<ShaderReport> reports;
   bool anyErrors = false;
@@ -102,6 +115,8 @@ int runVariantsCommand(const std::vector<std::string>& args) {
     if (auto shader = shaderlab::parseShaderLabFile(path, report.diagnostics)) {
       report.shader = std::make_unique<shaderlab::Shader>(std::move(*shader));
       report.passes = expandShaderVariants(*report.shader, shortcuts, expansion, report.diagnostics, &includes);
+      report.scenesGiven = sceneUse.has_value();
+      if (sceneUse) report.sceneUse = sceneUse->find(report.shader->name);
     }
     report.diagnostics.sortByLocation();
     anyErrors = anyErrors || report.diagnostics.hasErrors();

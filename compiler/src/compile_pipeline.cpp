@@ -19,6 +19,7 @@
 #include "prism/compiler/glslang_frontend.h"
 #include "prism/compiler/parallel.h"
 #include "prism/compiler/shaderlab/parser.h"
+#include "prism/compiler/variant_stripping.h"
 
 namespace fs = std::filesystem;
 
@@ -221,6 +222,7 @@ std::string buildOptionsKey(const std::string& path, const CompileOptions& optio
   for (const std::string& language : options.emit) h.field("emit " + language);
   for (const std::string& dir : options.includes.includeDirs) h.field("-I " + dir);
   h.field(options.includes.shaderlibDir).field(std::to_string(options.expansion.maxVariants));
+  if (options.keepOnly) h.field("keep only").field(collectionJson(*options.keepOnly).dump());
   const variants::ShortcutTable& shortcuts = options.shortcuts ? *options.shortcuts : variants::ShortcutTable::builtin();
   for (const variants::Shortcut& s : shortcuts.shortcuts()) {
     h.field(s.name);
@@ -238,6 +240,54 @@ std::string fileSha(const std::string& path) {
   return sha256Hex(buffer.str());
 }
 
+// Steps 1-2, and stripping to CompileOptions::keepOnly.
+bool parseAndExpand(const std::string& path, const CompileOptions& options, SourceFileCache& files, CompiledShader& out,
+                    std::vector<std::optional<PassProgram>>& programs, DiagnosticList& diagnostics) {
+  std::shared_ptr<const std::string> text = files.read(path);
+  if (!text) {
+    diagnostics.error({path, 0, 0}, "cannot open file");
+    return false;
+  }
+  auto shader = shaderlab::parseShaderLab(*text, path, diagnostics);
+  if (!shader || diagnostics.hasErrors()) return false;
+  out.ast = std::make_unique<shaderlab::Shader>(std::move(*shader));
+  const IncludeContext includes{options.includes, files, false};
+  const variants::ShortcutTable& shortcuts = options.shortcuts ? *options.shortcuts : variants::ShortcutTable::builtin();
+  out.passes = expandShaderVariants(*out.ast, shortcuts, options.expansion, diagnostics, &includes);
+  if (diagnostics.hasErrors()) return false;
+  if (options.keepOnly)
+    out.stats.strippedVariants = stripVariants(out.passes, out.ast->name, path, *options.keepOnly, diagnostics).stripped;
+
+  programs.assign(out.passes.size(), std::nullopt);
+  for (size_t p = 0; p < out.passes.size(); ++p)
+    if (out.passes[p].pass->program) programs[p] = readPassProgram(out.passes[p], diagnostics);
+  return !diagnostics.hasErrors();
+}
+
+// A manifest pass without its variants.
+ManifestPass manifestPass(const PassVariants& pass, const std::optional<PassProgram>& program) {
+  ManifestPass entry;
+  entry.index = pass.index;
+  entry.subShader = pass.subShader;
+  entry.source = pass.pass;
+  entry.strippedVariants = pass.strippedVariants;
+  if (!program) return entry;
+  entry.vertexEntry = program->vertexEntry;
+  entry.fragmentEntry = program->fragmentEntry;
+  entry.target = program->target;
+  entry.keywordSpace = &pass.variants;
+  return entry;
+}
+
+void describeManifest(const std::string& path, const CompileOptions& options, CompiledShader& out) {
+  Manifest& manifest = out.manifest;
+  manifest.shader = out.ast->name;
+  manifest.source = path;
+  manifest.ast = out.ast.get();
+  manifest.options = {optimizationLevelName(options.optimize), options.stripDebugInfo,
+                      options.colorSpace == ColorSpace::Gamma ? "gamma" : "linear"};
+}
+
 }  // namespace
 
 std::string manifestFileName(const std::string& shaderPath) {
@@ -250,25 +300,8 @@ std::optional<CompiledShader> compileShader(const std::string& path, const Compi
   const unsigned jobs = options.jobs ? options.jobs : defaultJobCount();
   CompiledShader out;
   SourceFileCache files;
-
-  // 1-2. Parse and expand.
-  std::shared_ptr<const std::string> text = files.read(path);
-  if (!text) {
-    diagnostics.error({path, 0, 0}, "cannot open file");
-    return std::nullopt;
-  }
-  auto shader = shaderlab::parseShaderLab(*text, path, diagnostics);
-  if (!shader || diagnostics.hasErrors()) return std::nullopt;
-  out.ast = std::make_unique<shaderlab::Shader>(std::move(*shader));
-  const IncludeContext includes{options.includes, files, false};
-  const variants::ShortcutTable& shortcuts = options.shortcuts ? *options.shortcuts : variants::ShortcutTable::builtin();
-  out.passes = expandShaderVariants(*out.ast, shortcuts, options.expansion, diagnostics, &includes);
-  if (diagnostics.hasErrors()) return std::nullopt;
-
-  std::vector<std::optional<PassProgram>> programs(out.passes.size());
-  for (size_t p = 0; p < out.passes.size(); ++p)
-    if (out.passes[p].pass->program) programs[p] = readPassProgram(out.passes[p], diagnostics);
-  if (diagnostics.hasErrors()) return std::nullopt;
+  std::vector<std::optional<PassProgram>> programs;
+  if (!parseAndExpand(path, options, files, out, programs, diagnostics)) return std::nullopt;
 
   // 3. Defines and preprocessing per variant and stage.
   std::vector<StageJob> stageJobs;
@@ -367,11 +400,7 @@ std::optional<CompiledShader> compileShader(const std::string& path, const Compi
 
   // 6. Blobs, stage interfaces, descriptor layouts, manifest.
   Manifest& manifest = out.manifest;
-  manifest.shader = out.ast->name;
-  manifest.source = path;
-  manifest.ast = out.ast.get();
-  manifest.options = {optimizationLevelName(options.optimize), options.stripDebugInfo,
-                      options.colorSpace == ColorSpace::Gamma ? "gamma" : "linear"};
+  describeManifest(path, options, out);
   for (const UniqueProgram& program : unique) {
     if (out.blobs.count(program.hash)) continue;
     out.blobs[program.hash] = program.result->spirv;
@@ -381,18 +410,11 @@ std::optional<CompiledShader> compileShader(const std::string& path, const Compi
   size_t nextJob = 0;
   for (size_t p = 0; p < out.passes.size(); ++p) {
     const PassVariants& pass = out.passes[p];
-    ManifestPass entry;
-    entry.index = pass.index;
-    entry.subShader = pass.subShader;
-    entry.source = pass.pass;
+    ManifestPass entry = manifestPass(pass, programs[p]);
     if (!programs[p]) {
       manifest.passes.push_back(std::move(entry));
       continue;
     }
-    entry.vertexEntry = programs[p]->vertexEntry;
-    entry.fragmentEntry = programs[p]->fragmentEntry;
-    entry.target = programs[p]->target;
-    entry.keywordSpace = &pass.variants;
     std::set<std::string> layouts;
     for (size_t v = 0; v < pass.variants.variants.size(); ++v) {
       const UniqueProgram& vertex = unique[stageJobs[nextJob++].unique];
@@ -440,7 +462,27 @@ std::optional<CompiledShader> compileShader(const std::string& path, const Compi
   out.stats.blobs = out.blobs.size();
   for (const auto& [hash, spirv] : out.blobs) out.stats.bytes += spirv.size() * 4;
   out.dependencies = files.filesRead();
+  out.dependencies.insert(options.keepOnlyFiles.begin(), options.keepOnlyFiles.end());
   out.stats.seconds = secondsSince(start);
+  return out;
+}
+
+std::optional<CompiledShader> expandShaderFile(const std::string& path, const CompileOptions& options,
+                                               DiagnosticList& diagnostics) {
+  CompiledShader out;
+  SourceFileCache files;
+  std::vector<std::optional<PassProgram>> programs;
+  if (!parseAndExpand(path, options, files, out, programs, diagnostics)) return std::nullopt;
+  describeManifest(path, options, out);
+  for (size_t p = 0; p < out.passes.size(); ++p) {
+    ManifestPass entry = manifestPass(out.passes[p], programs[p]);
+    if (programs[p])
+      for (const variants::VariantKey& key : out.passes[p].variants.variants)
+        entry.variants.push_back({key.names(out.passes[p].variants.space), "", ""});
+    out.manifest.passes.push_back(std::move(entry));
+  }
+  out.dependencies = files.filesRead();
+  out.dependencies.insert(options.keepOnlyFiles.begin(), options.keepOnlyFiles.end());
   return out;
 }
 

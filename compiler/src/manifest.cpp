@@ -158,6 +158,7 @@ ordered_json manifestJson(const Manifest& manifest) {
     p["keywordSets"] = sets;
     p["keywords"] = keywords;
     p["descriptorLayouts"] = pass.descriptorLayouts;
+    if (pass.strippedVariants) p["strippedVariants"] = *pass.strippedVariants;
     ordered_json variantList = ordered_json::array();
     for (const ManifestVariant& v : pass.variants)
       variantList.push_back({{"keywords", v.keywords}, {"vertex", v.vertexBlob}, {"fragment", v.fragmentBlob}});

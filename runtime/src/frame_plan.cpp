@@ -133,21 +133,6 @@ PipelineState resolveState(const json& state, const ResolvedMaterial& material) 
   return out;
 }
 
-struct Bounds {
-  Vec3 center, extents;
-};
-
-Bounds worldBounds(const Mat4& m, Vec3 center, Vec3 extents) {
-  Bounds b;
-  b.center = math::transformPoint(m, center);
-  for (int row = 0; row < 3; ++row) {
-    const double e = std::abs(m.at(row, 0)) * extents.x + std::abs(m.at(row, 1)) * extents.y +
-                     std::abs(m.at(row, 2)) * extents.z;
-    (row == 0 ? b.extents.x : row == 1 ? b.extents.y : b.extents.z) = e;
-  }
-  return b;
-}
-
 Mat4 rigidWorldToLight(const scene::Light& light) {
   return math::inverse(math::trs(light.position, light.rotation, {1, 1, 1}));
 }
@@ -262,17 +247,28 @@ void setSh(const lighting::Sh9& sh, PlannedDraw& draw) {
   draw.values["unity_SHC"] = vec(p.shC);
 }
 
-std::string joinKeywords(const std::vector<std::string>& keywords) {
-  std::string out;
-  for (const std::string& k : keywords) out += (out.empty() ? "" : " ") + k;
-  return out.empty() ? "<no keywords defined>" : out;
-}
-
 bool sameMaterial(const scene::Material& a, const scene::Material& b) {
   return a.shader == b.shader && a.numbers == b.numbers && a.textures == b.textures && a.keywords == b.keywords;
 }
 
 }  // namespace
+
+std::optional<SceneMeshes> loadSceneMeshes(const scene::Scene& s, DiagnosticList& diagnostics) {
+  SceneMeshes out;
+  for (const scene::Object& object : s.objects) {
+    const std::string& primitive = object.mesh.primitive;
+    std::optional<Mesh> mesh = primitive == "sphere" ? makeSphere()
+                               : primitive == "cube" ? makeCube()
+                               : primitive == "plane" ? makePlane()
+                               : primitive == "quad" ? std::optional<Mesh>(makeQuad())
+                                                     : loadObj(object.mesh.objFile, diagnostics);
+    if (!mesh) return std::nullopt;
+    const Bounds b = meshBounds(*mesh);
+    out.infos.push_back({mesh->positions.size(), b.center, b.extents});
+    out.meshes.push_back(std::move(*mesh));
+  }
+  return out;
+}
 
 double gammaToLinear(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
 double linearToGamma(double v) { return v <= 0.0031308 ? v * 12.92 : 1.055 * std::pow(v, 1 / 2.4) - 0.055; }
@@ -285,12 +281,13 @@ std::optional<FramePlan> planFrame(const scene::Scene& s, const std::vector<Mesh
   plan.projection = math::perspective(camera.fieldOfView, double(s.width) / s.height, camera.nearPlane, camera.farPlane);
   const Mat4 viewProjection = plan.projection * plan.view;
   const int errorsBefore = diagnostics.errorCount();
+  std::set<std::string> reportedMissing;
 
   // Lighting per object, and the order objects are drawn in.
   std::vector<size_t> materialGroup(s.objects.size());
   std::vector<double> distance(s.objects.size());
   for (size_t i = 0; i < s.objects.size(); ++i) {
-    const Bounds b = worldBounds(s.objects[i].localToWorld(), meshes[i].center, meshes[i].extents);
+    const Bounds b = transformBounds({meshes[i].center, meshes[i].extents}, s.objects[i].localToWorld());
     plan.boundsCenter.push_back(b.center);
     plan.boundsExtents.push_back(b.extents);
     plan.lighting.push_back(lighting::assignLights(s, b.center, b.extents));
@@ -330,18 +327,24 @@ std::optional<FramePlan> planFrame(const scene::Scene& s, const std::vector<Mesh
       draw.pass = &pass;
       draw.requestedKeywords = keywords;
       auto selection = variants::selectVariant(pass.keywordSpace, keywords);
-      if (!selection) return std::nullopt;
+      const std::string missing = "shader '" + shader->name + "', pass " + std::to_string(pass.index) + " (" +
+                                  pass.lightMode + "): no variant for " + variants::describeKeywordNames(keywords);
+      if (!selection) {
+        if (reportedMissing.insert(missing).second)
+          diagnostics.error({s.file, 0, 0}, missing + " (the pass has no variants at all)");
+        return std::nullopt;
+      }
       draw.variant = selection->index;
       draw.exactVariant = selection->exact;
       if (!selection->exact) {
-        const std::string message = "shader '" + shader->name + "', pass " + std::to_string(pass.index) + " (" +
-                                    pass.lightMode + "): no variant for " + joinKeywords(keywords) + "; drew " +
-                                    joinKeywords(pass.variants[selection->index].keywords);
-        if (options.strictVariants) {
-          diagnostics.error({s.file, 0, 0}, message + " (--strict-variants)");
+        const std::string closest = variants::describeKeywordNames(pass.variants[selection->index].keywords);
+        if (!options.allowFallback) {
+          // Once per missing variant, not once per object that needs it.
+          if (reportedMissing.insert(missing).second)
+            diagnostics.error({s.file, 0, 0}, missing + " (--allow-fallback would draw " + closest + ")");
           return std::nullopt;
         }
-        plan.fallbacks.push_back(message);
+        plan.fallbacks.push_back(missing + "; drew " + closest);
       }
       draw.state = resolveState(pass.renderState, material);
       draw.values = material.numbers;

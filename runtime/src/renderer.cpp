@@ -681,14 +681,6 @@ Image Frame::draw(size_t drawCount) {
   return image;
 }
 
-std::optional<Mesh> loadMesh(const scene::Object& object, DiagnosticList& diagnostics) {
-  if (object.mesh.primitive == "sphere") return makeSphere();
-  if (object.mesh.primitive == "cube") return makeCube();
-  if (object.mesh.primitive == "plane") return makePlane();
-  if (object.mesh.primitive == "quad") return makeQuad();
-  return loadObj(object.mesh.objFile, diagnostics);
-}
-
 std::string joined(const std::vector<std::string>& words) {
   std::string out;
   for (const std::string& w : words) out += (out.empty() ? "" : " ") + w;
@@ -699,20 +691,14 @@ std::string joined(const std::vector<std::string>& words) {
 
 std::optional<RenderResult> renderScene(const scene::Scene& scene, const RenderOptions& options,
                                         DiagnosticList& diagnostics) {
-  std::vector<Mesh> meshes;
-  std::vector<MeshInfo> infos;
-  for (const scene::Object& object : scene.objects) {
-    auto mesh = loadMesh(object, diagnostics);
-    if (!mesh) return std::nullopt;
-    const Bounds b = meshBounds(*mesh);
-    infos.push_back({mesh->positions.size(), b.center, b.extents});
-    meshes.push_back(std::move(*mesh));
-  }
+  std::optional<SceneMeshes> sceneMeshes = loadSceneMeshes(scene, diagnostics);
+  if (!sceneMeshes) return std::nullopt;
+  const std::vector<Mesh>& meshes = sceneMeshes->meshes;
   CompileOptions compile = options.compile;
   compile.colorSpace = scene.colorSpace == scene::ColorSpace::Linear ? ColorSpace::Linear : ColorSpace::Gamma;
   compile.noteDescriptorLayouts = false;
   ShaderCache shaders(options.manifestDirectory, compile);
-  auto plan = planFrame(scene, infos, shaders, options.plan, diagnostics);
+  auto plan = planFrame(scene, sceneMeshes->infos, shaders, options.plan, diagnostics);
   if (!plan) return std::nullopt;
   for (const PlannedDraw& draw : plan->draws) {
     const std::string wanted = compile.colorSpace == ColorSpace::Linear ? "linear" : "gamma";

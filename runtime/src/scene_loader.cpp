@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "prism/compiler/json_document.h"
 #include "prism/compiler/source_files.h"
 #include "prism/runtime/scene.h"
 
@@ -250,25 +251,9 @@ const char* lightTypeName(LightType type) {
 }
 
 std::optional<Scene> parseScene(const std::string& text, const std::string& path, DiagnosticList& diagnostics) {
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    // Turn the byte offset into a line and column.
-    int line = 1, column = 1;
-    for (size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
-    }
-    std::string message = e.what();
-    if (const size_t at = message.find("syntax error"); at != std::string::npos) message = message.substr(at);
-    diagnostics.error({path, line, column}, "invalid JSON: " + message);
-    return std::nullopt;
-  }
+  const std::optional<json> parsed = parseJsonDocument(text, path, diagnostics);
+  if (!parsed) return std::nullopt;
+  const json& root = *parsed;
   Reader r(path, diagnostics);
   Scene scene;
   scene.file = path;

@@ -57,6 +57,7 @@ std::optional<LoadedShader> fromJson(const json& manifest, const std::string& wh
       pass.name = p.at("name").get<std::string>();
       pass.lightMode = p.at("lightMode").is_null() ? "" : p.at("lightMode").get<std::string>();
       pass.renderState = p.at("renderState");
+      pass.hasProgram = !p.at("entryPoints").at("vertex").get<std::string>().empty();
       if (p.contains("variants")) readKeywordSpace(p, pass);
       shader.passes.push_back(std::move(pass));
     }
@@ -79,7 +80,7 @@ std::optional<LoadedShader> fromJson(const json& manifest, const std::string& wh
 
 const LoadedPass* LoadedShader::passWithLightMode(const std::string& lightMode) const {
   for (const LoadedPass& pass : passes)
-    if (pass.lightMode == lightMode && !pass.variants.empty()) return &pass;
+    if (pass.lightMode == lightMode && pass.hasProgram) return &pass;
   return nullptr;
 }
 
@@ -123,10 +124,19 @@ std::optional<LoadedShader> compileAndLoad(const std::string& shaderPath, const 
   return fromJson(json::parse(manifestJson(compiled->manifest).dump()), shaderPath, memory, diagnostics);
 }
 
+std::optional<LoadedShader> loadKeywordModel(const std::string& shaderPath, const CompileOptions& options,
+                                             DiagnosticList& diagnostics) {
+  auto expanded = expandShaderFile(shaderPath, options, diagnostics);
+  if (!expanded) return std::nullopt;
+  const BlobSource none = [](const std::string&) -> std::optional<std::vector<uint32_t>> { return std::nullopt; };
+  return fromJson(json::parse(manifestJson(expanded->manifest).dump()), shaderPath, none, diagnostics);
+}
+
 const LoadedShader* ShaderCache::get(const std::string& shaderPath, DiagnosticList& diagnostics) {
   if (auto it = shaders_.find(shaderPath); it != shaders_.end()) return it->second.get();
   std::optional<LoadedShader> loaded =
-      manifestDirectory_
+      load_ == Load::KeywordModelOnly ? loadKeywordModel(shaderPath, options_, diagnostics)
+      : manifestDirectory_
           ? loadManifest((fs::path(*manifestDirectory_) / manifestFileName(shaderPath)).string(), diagnostics)
           : compileAndLoad(shaderPath, options_, diagnostics);
   auto& slot = shaders_[shaderPath];

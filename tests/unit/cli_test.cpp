@@ -205,9 +205,15 @@ namespace {
 
 const std::string kSpotScene = "tests/fixtures/render/spot-needs-missing-variant.scene.json";
 
-TEST(CliRender, AMissingVariantIsAReportedFallbackOrAStrictError) {
+TEST(CliRender, AMissingVariantIsAnErrorUnlessFallbackIsAllowed) {
   const std::string out = std::filesystem::temp_directory_path() / "prism-cli-render.png";
-  auto r = runPrism({"render", kSpotScene, "-o", out, "--json"});
+  std::filesystem::remove(out);
+  auto r = runPrism({"render", kSpotScene, "-o", out});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(r.err, kSpotScene + ": error: shader 'Tests/Render/Directional and point only', pass 1 (ForwardAdd): no "
+                                "variant for SPOT (--allow-fallback would draw DIRECTIONAL)\n");
+  EXPECT_FALSE(std::filesystem::exists(out));
+  r = runPrism({"render", kSpotScene, "-o", out, "--json", "--allow-fallback"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto stats = nlohmann::json::parse(r.out);
   EXPECT_EQ(stats["drawCalls"], 2);
@@ -215,11 +221,6 @@ TEST(CliRender, AMissingVariantIsAReportedFallbackOrAStrictError) {
                                                        "(ForwardAdd): no variant for SPOT; drew DIRECTIONAL"}));
   EXPECT_TRUE(std::filesystem::exists(out));
   std::filesystem::remove(out);
-  r = runPrism({"render", kSpotScene, "-o", out, "--strict-variants"});
-  EXPECT_EQ(r.exitCode, 1);
-  EXPECT_EQ(r.err, kSpotScene + ": error: shader 'Tests/Render/Directional and point only', pass 1 (ForwardAdd): no "
-                                "variant for SPOT; drew DIRECTIONAL (--strict-variants)\n");
-  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 TEST(CliRender, BadScenesNameTheJsonPath) {
@@ -238,7 +239,7 @@ TEST(CliRender, BadScenesNameTheJsonPath) {
 }
 
 TEST(CliRender, UnknownDeviceAndUsage) {
-  auto r = runPrism({"render", kSpotScene, "-o", "/tmp/never.png", "--device", "no-such-gpu"});
+  auto r = runPrism({"render", kSpotScene, "-o", "/tmp/never.png", "--allow-fallback", "--device", "no-such-gpu"});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("'no-such-gpu' not found; devices: 0: llvmpipe"), std::string::npos) << r.err;
   r = runPrism({"render", kSpotScene});

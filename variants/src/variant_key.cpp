@@ -41,9 +41,13 @@ VariantKey VariantKey::forStage(const KeywordSpace& space, StageMask stage) cons
 }
 
 std::string describeVariant(const VariantKey& key, const KeywordSpace& space) {
-  if (key.empty()) return "<no keywords defined>";
+  return describeKeywordNames(key.names(space));
+}
+
+std::string describeKeywordNames(const std::vector<std::string>& keywords) {
+  if (keywords.empty()) return "<no keywords defined>";
   std::string text;
-  for (const std::string& name : key.names(space)) {
+  for (const std::string& name : keywords) {
     if (!text.empty()) text += ' ';
     text += name;
   }

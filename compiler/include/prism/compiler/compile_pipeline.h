@@ -26,6 +26,7 @@
 #include "prism/compiler/shader_variants.h"
 #include "prism/compiler/source_files.h"
 #include "prism/compiler/spirv_tools.h"
+#include "prism/compiler/variant_collection.h"
 #include "prism/diagnostics/diagnostic.h"
 
 namespace prism {
@@ -45,12 +46,17 @@ struct CompileOptions {
   // A note when a pass's variants need different descriptor layouts (for
   // `prism compile`; the renderer builds layouts per variant anyway).
   bool noteDescriptorLayouts = true;
+  // Compile only the variants these name (prism compile --collection,
+  // --always-include); nullopt compiles every variant.
+  std::optional<VariantCollection> keepOnly;
+  std::vector<std::string> keepOnlyFiles;  // where `keepOnly` was read from: inputs of the build
   // Called as unique programs finish (from worker threads, one at a time).
   std::function<void(size_t done, size_t total)> progress;
 };
 
 struct CompileStats {
   size_t variants = 0;
+  size_t strippedVariants = 0;     // left out by CompileOptions::keepOnly
   size_t stagePrograms = 0;        // variants x stages
   size_t uniqueStagePrograms = 0;  // after dedupe of preprocessed text
   size_t compiled = 0;
@@ -74,6 +80,12 @@ struct CompiledShader {
 
 std::optional<CompiledShader> compileShader(const std::string& path, const CompileOptions& options,
                                             DiagnosticList& diagnostics);
+
+// Steps 1-2 only: the manifest's passes, render state and keyword spaces,
+// with variants that name no blob. What the runtime needs to choose
+// variants (`prism collect`) without compiling anything.
+std::optional<CompiledShader> expandShaderFile(const std::string& path, const CompileOptions& options,
+                                               DiagnosticList& diagnostics);
 
 // Writes blobs, extra files and, last, the manifest, each atomically.
 bool writeCompiledShader(const CompiledShader& shader, const std::string& outputDirectory,

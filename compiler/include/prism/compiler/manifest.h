@@ -38,6 +38,7 @@ struct ManifestPass {
   const variants::VariantSet* keywordSpace = nullptr;
   std::vector<ManifestVariant> variants;
   size_t descriptorLayouts = 0;  // distinct descriptor layouts among the variants
+  std::optional<size_t> strippedVariants;  // set when built from a variant collection
 };
 
 struct ManifestOptions {

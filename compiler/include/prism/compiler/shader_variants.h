@@ -20,6 +20,7 @@ struct PassVariants {
   std::optional<size_t> snippet;  // index among passes with a program
   variants::VariantSet variants;  // empty for passes without a program
   std::vector<variants::Pragma> pragmas;  // all of the program's, included files too when read
+  std::optional<size_t> strippedVariants;  // variants a collection left out, when one was given
 };
 
 // With `includes`, pragmas in #included files count too; without, only the

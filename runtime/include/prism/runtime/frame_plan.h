@@ -19,6 +19,7 @@
 #include "prism/diagnostics/diagnostic.h"
 #include "prism/runtime/light_assignment.h"
 #include "prism/runtime/math.h"
+#include "prism/runtime/mesh.h"
 #include "prism/runtime/scene.h"
 #include "prism/runtime/shader_library.h"
 
@@ -80,7 +81,9 @@ struct FramePlan {
 };
 
 struct PlanOptions {
-  bool strictVariants = false;  // a missing variant is an error instead of a reported fallback
+  // A missing variant is an error naming shader, pass and keywords; with
+  // this, the closest variant draws instead and is reported in `fallbacks`.
+  bool allowFallback = false;
   bool dynamicBatching = true;
 };
 
@@ -88,6 +91,13 @@ struct MeshInfo {
   size_t vertexCount = 0;
   math::Vec3 center, extents;  // local bounds
 };
+
+// Every object's mesh (primitives generated, OBJ files read), in object order.
+struct SceneMeshes {
+  std::vector<Mesh> meshes;
+  std::vector<MeshInfo> infos;
+};
+std::optional<SceneMeshes> loadSceneMeshes(const scene::Scene& scene, DiagnosticList& diagnostics);
 
 // `meshes[i]` describes scene.objects[i]'s mesh.
 std::optional<FramePlan> planFrame(const scene::Scene& scene, const std::vector<MeshInfo>& meshes, ShaderCache& shaders,

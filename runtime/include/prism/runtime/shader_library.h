@@ -29,6 +29,7 @@ struct LoadedVariant {
 struct LoadedPass {
   size_t index = 0;
   std::string name, lightMode;
+  bool hasProgram = false;  // false for fixed-function, UsePass and GrabPass passes
   nlohmann::json renderState;  // as in the manifest; property references resolved per material
   variants::VariantSet keywordSpace;  // variants in manifest order, for selectVariant
   std::vector<LoadedVariant> variants;
@@ -58,17 +59,25 @@ std::optional<LoadedShader> loadManifest(const std::string& manifestPath, Diagno
 std::optional<LoadedShader> compileAndLoad(const std::string& shaderPath, const CompileOptions& options,
                                            DiagnosticList& diagnostics);
 
+// Parses and expands `shaderPath` without compiling: passes and keyword
+// spaces for choosing variants, no blobs (variants name none).
+std::optional<LoadedShader> loadKeywordModel(const std::string& shaderPath, const CompileOptions& options,
+                                             DiagnosticList& diagnostics);
+
 // Shaders by source path, each loaded once: from `manifestDirectory` when
-// given (NAME.manifest.json), else compiled on the fly.
+// given (NAME.manifest.json), else compiled on the fly, or with
+// KeywordModelOnly only parsed and expanded (for planning, not drawing).
 class ShaderCache {
  public:
-  ShaderCache(std::optional<std::string> manifestDirectory, CompileOptions options)
-      : manifestDirectory_(std::move(manifestDirectory)), options_(std::move(options)) {}
+  enum class Load { Compiled, KeywordModelOnly };
+  ShaderCache(std::optional<std::string> manifestDirectory, CompileOptions options, Load load = Load::Compiled)
+      : manifestDirectory_(std::move(manifestDirectory)), options_(std::move(options)), load_(load) {}
   const LoadedShader* get(const std::string& shaderPath, DiagnosticList& diagnostics);
 
  private:
   std::optional<std::string> manifestDirectory_;
   CompileOptions options_;
+  Load load_;
   std::map<std::string, std::unique_ptr<LoadedShader>> shaders_;
 };
 

@@ -69,5 +69,6 @@ struct VariantKeyHash {
 
 // Keywords joined by spaces, or "<no keywords defined>" as Unity prints it.
 std::string describeVariant(const VariantKey& key, const KeywordSpace& space);
+std::string describeKeywordNames(const std::vector<std::string>& keywords);
 
 }  // namespace prism::variants

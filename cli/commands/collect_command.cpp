@@ -1,0 +1,85 @@
+// prism collect: the variants scenes draw with, as a variant collection for
+// `prism compile --collection`.
+
+#include <iostream>
+
+#include "../command_line.h"
+#include "../diagnostics_output.h"
+#include "commands.h"
+#include "prism/compiler/atomic_file.h"
+#include "prism/runtime/variant_collector.h"
+
+namespace prism::cli {
+namespace {
+
+const char* const kUsage = R"(usage: prism collect [options] SCENE.scene.json... -o COLLECTION.json
+
+Finds the (shader, pass, keywords) each scene draws with, by the renderer's own
+light assignment and variant selection, without compiling or rendering, and
+writes them as a variant collection (docs/COLLECTIONS.md) for
+'prism compile --collection'.
+
+options:
+  -o, --output FILE            the collection to write (required)
+  -I DIR                       include folder for the shaders (repeatable)
+  --json                       print the collection on stdout as well
+  --diagnostics-format FORMAT  text (default) or json, for messages on stderr
+  -h, --help                   show this help
+
+exit status: 0 success, 1 errors in the input, 2 bad usage
+)";
+
+std::string plural(size_t n, const char* word) { return std::to_string(n) + " " + word + (n == 1 ? "" : "s"); }
+
+}  // namespace
+
+int runCollectCommand(const std::vector<std::string>& args) {
+  std::string error;
+  const auto parsed = parseArguments(
+      args, {{"o", true}, {"output", true}, {"I", true, true}, {"json"}, {"diagnostics-format", true}, {"help"}, {"h"}},
+      error);
+  auto usage = [](const std::string& message) { return usageError("collect", message); };
+  if (!parsed) return usage(error);
+  if (parsed->has("help") || parsed->has("h")) {
+    std::cout << kUsage;
+    return kExitSuccess;
+  }
+  if (parsed->positional.empty()) return usage("no scene files");
+  const auto output = parsed->value("o") ? parsed->value("o") : parsed->value("output");
+  if (!output) return usage("no output file: give -o COLLECTION.json");
+  DiagnosticsFormat format = DiagnosticsFormat::Text;
+  if (auto text = parsed->value("diagnostics-format"))
+    if (!parseDiagnosticsFormat(*text, format)) return usage("--diagnostics-format is text or json, got '" + *text + "'");
+
+  CompileOptions options;
+  options.includes.includeDirs = parsed->values("I");
+  options.includes.shaderlibDir = IncludeResolver::defaultShaderlibDir();
+  DiagnosticList diagnostics;
+  std::vector<scene::Scene> scenes;
+  for (const std::string& path : parsed->positional)
+    if (auto scene = scene::loadScene(path, diagnostics)) scenes.push_back(std::move(*scene));
+  std::optional<VariantCollection> collection;
+  if (!diagnostics.hasErrors()) collection = runtime::collectSceneVariants(scenes, options, diagnostics);
+  std::string why;
+  const std::string text = collection ? collectionJson(*collection).dump(2) + "\n" : "";
+  if (collection && !diagnostics.hasErrors() && !writeFileAtomically(*output, text, why))
+    diagnostics.error({*output, 0, 0}, why);
+  writeDiagnostics(std::cerr, diagnostics, format);
+  if (!collection || diagnostics.hasErrors()) return kExitInputErrors;
+
+  if (parsed->has("json")) {
+    std::cout << text;
+    return kExitSuccess;
+  }
+  for (const CollectedShader& shader : collection->shaders) {
+    std::cout << shader.name << " (" << shader.source << ")\n";
+    for (const CollectedVariant& v : shader.variants)
+      std::cout << "  pass " << v.pass << " " << (v.lightMode.empty() ? "-" : v.lightMode) << ": "
+                << variants::describeKeywordNames(v.keywords) << "\n";
+  }
+  std::cout << plural(collection->variantCount(), "variant") << " of " << plural(collection->shaders.size(), "shader")
+            << " for " << plural(scenes.size(), "scene") << " -> " << *output << "\n";
+  return kExitSuccess;
+}
+
+}  // namespace prism::cli
