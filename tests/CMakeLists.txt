@@ -1,15 +1,17 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(prism_test_support STATIC support/run_command.cpp)
+add_library(prism_test_support STATIC support/run_command.cpp support/example_scenes.cpp)
 target_include_directories(prism_test_support PUBLIC support)
 target_compile_definitions(prism_test_support PUBLIC
   PRISM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PRISM_EXECUTABLE="$<TARGET_FILE:prism>")
+target_link_libraries(prism_test_support PUBLIC GTest::gtest)
 add_dependencies(prism_test_support prism)
 
 add_executable(prism_unit_tests
   unit/variants_test.cpp
+  unit/stripping_test.cpp
   unit/shortcut_table_test.cpp
   unit/lexer_test.cpp
   unit/pragma_scanner_test.cpp
@@ -34,6 +36,10 @@ gtest_discover_tests(prism_golden_tests TEST_PREFIX "golden." DISCOVERY_TIMEOUT 
 add_executable(prism_render_tests golden/render_test.cpp)
 target_link_libraries(prism_render_tests PRIVATE prism_runtime prism_test_support GTest::gtest_main)
 gtest_discover_tests(prism_render_tests TEST_PREFIX "render." DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
+
+add_executable(prism_collection_tests golden/collection_test.cpp)
+target_link_libraries(prism_collection_tests PRIVATE prism_test_support GTest::gtest_main)
+gtest_discover_tests(prism_collection_tests TEST_PREFIX "collection." DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
 
 if(PRISM_FUZZ)
   add_executable(prism_parser_fuzzer fuzz/parser_fuzzer.cpp)

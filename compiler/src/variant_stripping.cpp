@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "prism/variants/selection.h"
+
 namespace prism {
 namespace {
 
@@ -20,7 +22,7 @@ bool materialsMake(const VariantSet& set, const VariantKey& key, const std::vect
     bool all = true;
     for (const KeywordDeclaration& d : set.declarations) {
       if (d.kind != variants::DeclarationKind::ShaderFeature) continue;
-      const std::string choice = shaderFeatureChoice(d, material);
+      const std::string choice = variants::setChoice(d, material);
       for (const std::string& option : d.options) {
         if (option.empty()) continue;
         const bool enabled = key.has(*set.space.find(option));
@@ -33,15 +35,6 @@ bool materialsMake(const VariantSet& set, const VariantKey& key, const std::vect
 }
 
 }  // namespace
-
-std::string shaderFeatureChoice(const KeywordDeclaration& declaration, const std::vector<std::string>& materialKeywords) {
-  for (const std::string& option : declaration.options)
-    if (!option.empty() && std::find(materialKeywords.begin(), materialKeywords.end(), option) != materialKeywords.end())
-      return option;
-  for (const std::string& option : declaration.options)
-    if (option.empty()) return option;
-  return declaration.options.empty() ? std::string() : declaration.options.front();
-}
 
 StrippingStats stripVariants(std::vector<PassVariants>& passes, const std::string& shaderName,
                              const std::string& shaderPath, const VariantCollection& keep, DiagnosticList& diagnostics) {

@@ -326,6 +326,7 @@ std::optional<FramePlan> planFrame(const scene::Scene& s, const std::vector<Mesh
       draw.loaded = shader;
       draw.pass = &pass;
       draw.requestedKeywords = keywords;
+      keywords = variants::withShaderFeatureDefaults(pass.keywordSpace, keywords);
       auto selection = variants::selectVariant(pass.keywordSpace, keywords);
       const std::string missing = "shader '" + shader->name + "', pass " + std::to_string(pass.index) + " (" +
                                   pass.lightMode + "): no variant for " + variants::describeKeywordNames(keywords);

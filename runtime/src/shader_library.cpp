@@ -26,6 +26,15 @@ variants::StageMask stagesFromName(const std::string& name) {
 // Rebuilds the keyword space and variant keys so the keyword model's
 // selection works on a loaded manifest exactly as on a compiled one.
 void readKeywordSpace(const json& pass, LoadedPass& out) {
+  for (const json& set : pass.at("keywordSets")) {
+    variants::KeywordDeclaration& d = out.keywordSpace.declarations.emplace_back();
+    d.kind = set.at("kind") == "shader_feature" ? variants::DeclarationKind::ShaderFeature
+                                                : variants::DeclarationKind::MultiCompile;
+    d.stages = stagesFromName(set.at("stages").get<std::string>());
+    d.pragma = set.at("pragma").get<std::string>();
+    for (const json& option : set.at("options"))
+      d.options.push_back(variants::isNoKeyword(option.get<std::string>()) ? "" : option.get<std::string>());
+  }
   for (const json& k : pass.at("keywords"))
     out.keywordSpace.space.add(k.at("name").get<std::string>(), stagesFromName(k.at("stages").get<std::string>()));
   for (const json& v : pass.at("variants")) {

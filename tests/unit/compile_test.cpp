@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "prism/compiler/atomic_file.h"
 #include "prism/compiler/compile_pipeline.h"
 #include "prism/compiler/content_hash.h"
 #include "run_command.h"
@@ -396,6 +397,15 @@ TEST(Shaderlib, TwoLightKeywordsAtOnceAreRefused) {
   ASSERT_TRUE(diagnostics.hasErrors());
   EXPECT_NE(diagnostics.items()[0].message.find("define at most one of DIRECTIONAL"), std::string::npos)
       << diagnostics.items()[0].message;
+}
+
+// `prism collect -o /dev/stdout` must write into the device, not rename a
+// regular file over it.
+TEST(AtomicFile, WritesIntoADeviceInsteadOfReplacingIt) {
+  std::string error;
+  EXPECT_TRUE(writeFileAtomically("/dev/null", "text", error)) << error;
+  EXPECT_FALSE(std::filesystem::is_regular_file("/dev/null"));
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/null"));
 }
 
 }  // namespace

@@ -1,6 +1,29 @@
 #include "prism/variants/selection.h"
 
+#include <algorithm>
+
 namespace prism::variants {
+
+std::string setChoice(const KeywordDeclaration& declaration, const std::vector<std::string>& enabledKeywords) {
+  for (const std::string& option : declaration.options)
+    if (!option.empty() && std::find(enabledKeywords.begin(), enabledKeywords.end(), option) != enabledKeywords.end())
+      return option;
+  for (const std::string& option : declaration.options)
+    if (option.empty()) return option;
+  return declaration.options.empty() ? std::string() : declaration.options.front();
+}
+
+std::vector<std::string> withShaderFeatureDefaults(const VariantSet& set, std::vector<std::string> enabledKeywords) {
+  std::vector<std::string> defaults;
+  for (const KeywordDeclaration& declaration : set.declarations) {
+    if (declaration.kind != DeclarationKind::ShaderFeature) continue;
+    const std::string choice = setChoice(declaration, enabledKeywords);
+    if (!choice.empty() && std::find(enabledKeywords.begin(), enabledKeywords.end(), choice) == enabledKeywords.end())
+      defaults.push_back(choice);
+  }
+  enabledKeywords.insert(enabledKeywords.end(), defaults.begin(), defaults.end());
+  return enabledKeywords;
+}
 
 std::optional<VariantSelection> selectVariant(const VariantSet& set,
                                               const std::vector<std::string>& enabledKeywords) {

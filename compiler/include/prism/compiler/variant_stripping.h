@@ -24,10 +24,4 @@ struct StrippingStats {
 StrippingStats stripVariants(std::vector<PassVariants>& passes, const std::string& shaderName,
                              const std::string& shaderPath, const VariantCollection& keep, DiagnosticList& diagnostics);
 
-// The choice of a shader_feature set for a material's keywords: the first of
-// the set's keywords the material enables, else the no-keyword choice, else
-// the set's first keyword.
-std::string shaderFeatureChoice(const variants::KeywordDeclaration& declaration,
-                                const std::vector<std::string>& materialKeywords);
-
 }  // namespace prism

@@ -23,6 +23,19 @@ struct VariantSelection {
   std::vector<std::string> unknownKeywords;  // enabled but declared nowhere in the pass
 };
 
+// The choice a keyword set takes for these enabled keywords: the first of its
+// keywords that is enabled, else its no-keyword choice "", else its first
+// keyword (a set without `_` always has one keyword on; the first is the
+// default, as in Unity).
+std::string setChoice(const KeywordDeclaration& declaration, const std::vector<std::string>& enabledKeywords);
+
+// `enabledKeywords` plus the default keyword of every shader_feature set
+// without a `_` choice that none of them turns on: what a material really
+// asks for. multi_compile sets get no default: their keywords come from the
+// engine (light type, VERTEXLIGHT_ON), and one none of whose keywords is on
+// is a missing variant, not a choice.
+std::vector<std::string> withShaderFeatureDefaults(const VariantSet& set, std::vector<std::string> enabledKeywords);
+
 // nullopt only when the set has no variants.
 std::optional<VariantSelection> selectVariant(const VariantSet& set,
                                               const std::vector<std::string>& enabledKeywords);
