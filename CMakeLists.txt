@@ -35,6 +35,8 @@ add_subdirectory(diagnostics)
 add_subdirectory(variants)
 add_subdirectory(compiler)
 add_subdirectory(runtime)
+add_subdirectory(reference)
+add_subdirectory(validation)
 add_subdirectory(cli)
 add_subdirectory(bench)
 

@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(prism_test_support STATIC support/run_command.cpp)
+add_library(prism_test_support STATIC support/run_command.cpp support/example_scenes.cpp)
 target_include_directories(prism_test_support PUBLIC support)
 target_compile_definitions(prism_test_support PUBLIC
   PRISM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -40,3 +40,9 @@ if(PRISM_FUZZ)
   target_link_libraries(prism_parser_fuzzer PRIVATE prism_compiler)
   target_link_options(prism_parser_fuzzer PRIVATE -fsanitize=fuzzer)
 endif()
+
+# `prism validate` over the tutorial shader and the example scenes, against the CPU reference.
+add_executable(prism_validation_tests validation/validation_test.cpp)
+target_link_libraries(prism_validation_tests PRIVATE prism_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
+gtest_discover_tests(prism_validation_tests TEST_PREFIX "validation." DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST
+  PROPERTIES LABELS validation)

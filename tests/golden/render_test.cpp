@@ -13,30 +13,14 @@
 #include <nlohmann/json.hpp>
 
 #include "prism/runtime/image_compare.h"
+#include "example_scenes.h"
 #include "run_command.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<std::string> scenes() {
-  std::vector<std::string> out;
-  const fs::path root = fs::path(prism::test::sourceDir()) / "examples/scenes";
-  for (const auto& entry : fs::directory_iterator(root))
-    if (entry.path().string().size() > 11 &&
-        entry.path().string().compare(entry.path().string().size() - 11, 11, ".scene.json") == 0 &&
-        fs::exists(entry.path().string() + ".expected.png"))
-      out.push_back(fs::relative(entry.path(), prism::test::sourceDir()).string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-std::string name(const testing::TestParamInfo<std::string>& info) {
-  std::string n = fs::path(info.param).stem().stem().string();
-  for (char& c : n)
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  return n;
-}
+std::string name(const testing::TestParamInfo<std::string>& info) { return prism::test::sceneTestName(info.param); }
 
 class Render : public testing::TestWithParam<std::string> {};
 
@@ -68,6 +52,6 @@ TEST_P(Render, MatchesGoldenImageAndStatistics) {
   fs::remove(out);
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, Render, testing::ValuesIn(scenes()), name);
+INSTANTIATE_TEST_SUITE_P(Scenes, Render, testing::ValuesIn(prism::test::exampleScenes(true)), name);
 
 }  // namespace

@@ -1,0 +1,143 @@
+// prism validate: every variant rendered on the GPU against the CPU reference.
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include "../command_line.h"
+#include "../diagnostics_output.h"
+#include "commands.h"
+#include "prism/compiler/atomic_file.h"
+#include "prism/validation/report_format.h"
+#include "prism/validation/validation.h"
+
+namespace prism::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* const kUsage = R"(usage: prism validate [options] SHADER|MANIFEST|MANIFEST_DIR
+       prism validate [options] [MANIFEST_DIR] --scene SCENE.scene.json...
+
+Renders every variant on the GPU (into a float target) and with the CPU
+reference renderer, and compares them off the silhouettes (docs/VALIDATION.md).
+For each variant a small scene is built that makes the forward renderer draw
+it; with --scene the given scenes are rendered instead. Shaders that light with
+the standard model (they include UnityPBSLighting.cginc and call
+UNITY_BRDF_PBS) must match the reference; others get render checks: finite
+values, no Vulkan validation message, objects on screen, the golden image
+(SCENE.scene.json.expected.png) where one is beside a scene.
+
+options:
+  -o, --output DIR             write report.md, report.html and per case GPU,
+                               reference and diff PNGs into DIR
+  --scene FILE                 validate this scene instead of built scenes (repeatable)
+  --model auto|standard|none   judge by the reference or not (default auto)
+  --threshold STEPS            max error on non-edge pixels, in 1/255 output steps (default 1)
+  --size WxH                   image size of the built scenes (default 128x128)
+  --color-space gamma|linear|both   for a .shader input (default both)
+  -I DIR                       include folder for compiling (repeatable)
+  --device NAME|INDEX          the Vulkan device (default: lavapipe, else the first)
+  --json                       print the report as JSON on stdout
+  --diagnostics-format FORMAT  text (default) or json, for messages on stderr
+  -h, --help                   show this help
+
+exit status: 0 every case passed, 1 a case failed or the input has errors, 2 bad usage
+)";
+
+bool writeImage(const Image& image, const std::string& path, DiagnosticList& diagnostics) {
+  return isValidImage(image) && writePng(image, path, diagnostics);
+}
+
+}  // namespace
+
+int runValidateCommand(const std::vector<std::string>& args) {
+  std::string error;
+  const auto parsed = parseArguments(args,
+                                     {{"o", true}, {"output", true}, {"scene", true, true}, {"model", true},
+                                      {"threshold", true}, {"size", true}, {"color-space", true}, {"I", true, true},
+                                      {"device", true}, {"json"}, {"diagnostics-format", true}, {"help"}, {"h"}},
+                                     error);
+  auto usage = [](const std::string& message) { return usageError("validate", message); };
+  if (!parsed) return usage(error);
+  if (parsed->has("help") || parsed->has("h")) {
+    std::cout << kUsage;
+    return kExitSuccess;
+  }
+  validation::ValidationOptions options;
+  options.scenes = parsed->values("scene");
+  if (parsed->positional.size() > 1) return usage("give one shader, manifest or manifest folder");
+  if (parsed->positional.empty() && options.scenes.empty()) return usage("give a shader, a manifest folder or --scene");
+  DiagnosticsFormat format = DiagnosticsFormat::Text;
+  if (auto text = parsed->value("diagnostics-format"))
+    if (!parseDiagnosticsFormat(*text, format)) return usage("--diagnostics-format is text or json, got '" + *text + "'");
+  if (auto model = parsed->value("model")) {
+    if (*model == "auto") options.model = validation::LightingModel::Auto;
+    else if (*model == "standard") options.model = validation::LightingModel::Standard;
+    else if (*model == "none") options.model = validation::LightingModel::None;
+    else return usage("--model is auto, standard or none, got '" + *model + "'");
+  }
+  if (auto threshold = parsed->value("threshold")) {
+    char* end = nullptr;
+    options.thresholdSteps = std::strtod(threshold->c_str(), &end);
+    if (threshold->empty() || *end || !(options.thresholdSteps >= 0)) return usage("--threshold takes a number >= 0");
+  }
+  if (auto size = parsed->value("size")) {
+    int w = 0, h = 0;
+    char tail = 0;
+    if (std::sscanf(size->c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 8 || h < 8 || w > 4096 || h > 4096)
+      return usage("--size is WxH, 8 to 4096 each, got '" + *size + "'");
+    options.width = w;
+    options.height = h;
+  }
+  if (auto space = parsed->value("color-space")) {
+    if (*space == "gamma") options.colorSpaces = {ColorSpace::Gamma};
+    else if (*space == "linear") options.colorSpaces = {ColorSpace::Linear};
+    else if (*space != "both") return usage("--color-space is gamma, linear or both, got '" + *space + "'");
+  }
+  options.compile.includes.includeDirs = parsed->values("I");
+  options.compile.includes.shaderlibDir = IncludeResolver::defaultShaderlibDir();
+  options.device.device = parsed->value("device").value_or("");
+  const auto output = parsed->value("o") ? parsed->value("o") : parsed->value("output");
+
+  // Compiled manifests and generated textures: inside the report folder, or a private temporary one.
+  std::error_code ignored;
+  const bool temporary = !output;
+  options.workDirectory = output ? (fs::path(*output) / "work").string()
+                                 : (fs::temp_directory_path() / ("prism-validate-" + std::to_string(::getpid()))).string();
+  fs::create_directories(options.workDirectory, ignored);
+
+  DiagnosticList diagnostics;
+  const auto report = validation::validate(parsed->positional.empty() ? "" : parsed->positional[0], options, diagnostics);
+  if (report && output) {
+    for (const validation::ValidationCase& c : report->cases) {
+      writeImage(c.gpu, (fs::path(*output) / validation::imageFile(c, "gpu")).string(), diagnostics);
+      writeImage(c.reference, (fs::path(*output) / validation::imageFile(c, "reference")).string(), diagnostics);
+      writeImage(c.heatMap, (fs::path(*output) / validation::imageFile(c, "diff")).string(), diagnostics);
+    }
+    std::string why;
+    if (!writeFileAtomically((fs::path(*output) / "report.md").string(), validation::reportMarkdown(*report), why) ||
+        !writeFileAtomically((fs::path(*output) / "report.html").string(), validation::reportHtml(*report), why))
+      diagnostics.error({*output, 0, 0}, why);
+  }
+  if (temporary) fs::remove_all(options.workDirectory, ignored);
+  writeDiagnostics(std::cerr, diagnostics, format);
+  if (!report || diagnostics.hasErrors()) return kExitInputErrors;
+  if (parsed->has("json")) {
+    std::cout << validation::reportJson(*report);
+  } else {
+    for (const validation::ValidationCase& c : report->cases) {
+      std::printf("%-4s %-60s max %7.3f/255  mean %7.4f/255  PSNR %6.1f dB%s\n", c.passed() ? "ok" : "FAIL",
+                  c.name.c_str(), c.metrics.maxSteps, c.metrics.meanSteps, c.metrics.psnr,
+                  c.standardModel ? "" : "  (render checks)");
+      for (const std::string& f : c.failures) std::printf("     %s\n", f.c_str());
+    }
+    std::printf("%s\n", report->passed() ? "validation passed" : "validation FAILED");
+  }
+  return report->passed() ? kExitSuccess : kExitInputErrors;
+}
+
+}  // namespace prism::cli

@@ -1,0 +1,78 @@
+#pragma once
+// The CPU reference renderer: the scene model (runtime/scene.h) drawn in
+// double precision with the shader library's standard lighting model,
+// written from docs/SHADERLIB.md and docs/SCENE.md, sharing no code with the
+// GPU path beyond the scene model, light assignment, meshes, images and math.
+//
+// It draws what the forward renderer draws, in the same way: per object, front
+// to back, a ForwardBase pass (main directional light, vertex lights computed
+// per vertex and interpolated, ambient + SH lights per pixel) and one additive
+// ForwardAdd pass per further pixel light, each triangle rasterized by the
+// Vulkan rules (rasterizer.h) with its depth test.
+//
+// Two sets of approximations (docs/VALIDATION.md):
+//  - same model: what the variants compute: lights assigned to pixel, vertex
+//    and SH roles with their transition weights as the runtime assigns them,
+//    the falloff read from the 1024-texel table, the sky's SH from 2048
+//    directions; a GPU variant must match this to a few 1/255;
+//  - ground truth: every enabled light evaluated per pixel with the BRDF at
+//    full weight and the exact falloff f(t); the ambient is still L2 SH (exact
+//    for a flat colour), the sky's projected from 65536 directions. The
+//    difference to the same model is what the approximations cost.
+
+#include <optional>
+#include <vector>
+
+#include "prism/diagnostics/diagnostic.h"
+#include "prism/reference/coverage.h"
+#include "prism/reference/rasterizer.h"
+#include "prism/reference/standard_material.h"
+#include "prism/runtime/math.h"
+#include "prism/runtime/scene.h"
+
+namespace prism::reference {
+
+struct LightingApproximations {
+  bool assignLights = true;   // false: every light per pixel at weight 1, no vertex or SH lights
+  bool falloffLookup = true;  // false: f(t) exactly
+  int falloffTableSize = 1024;
+  int skySamples = 2048;      // directions the sky is projected into SH from
+
+  static LightingApproximations sameModel() { return {}; }
+  static LightingApproximations groundTruth() { return {false, false, 1024, 65536}; }
+};
+
+enum class DepthTest { Never, Less, Equal, LessEqual, Greater, NotEqual, GreaterEqual, Always };
+
+struct PassState {
+  bool additive = false;  // Blend One One; else opaque
+  bool zWrite = true;
+  DepthTest zTest = DepthTest::LessEqual;
+  CullMode cull = CullMode::Back;
+};
+
+struct ReferenceOptions {
+  LightingApproximations lighting = LightingApproximations::sameModel();
+  int subpixelBits = 8;  // the device's (lavapipe: 8)
+  PassState basePass{false, true, DepthTest::LessEqual, CullMode::Back};
+  PassState addPass{true, false, DepthTest::LessEqual, CullMode::Back};
+};
+
+struct ReferenceImage {
+  int width = 0, height = 0;
+  scene::ColorSpace colorSpace = scene::ColorSpace::Gamma;
+  // Per pixel (row 0 at the top), what an RGBA32F target holds after the frame:
+  // the shader's output summed over passes, gamma-space values in a gamma scene,
+  // linear in a linear one; unclamped.
+  std::vector<math::Vec3> color;
+  Coverage coverage;
+
+  math::Vec3 at(int x, int y) const { return color[static_cast<size_t>(y) * width + x]; }
+};
+
+// `materials[i]` is scene.objects[i]'s. Null with diagnostics when a mesh or
+// a cookie cannot be read.
+std::optional<ReferenceImage> renderReference(const scene::Scene& scene, const std::vector<StandardMaterial>& materials,
+                                              const ReferenceOptions& options, DiagnosticList& diagnostics);
+
+}  // namespace prism::reference

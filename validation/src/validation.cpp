@@ -1,0 +1,320 @@
+#include "prism/validation/validation.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <memory>
+
+#include "prism/reference/reference_renderer.h"
+#include "prism/runtime/image_compare.h"
+#include "prism/runtime/renderer.h"
+#include "prism/runtime/shader_library.h"
+#include "prism/validation/exercise_scenes.h"
+
+namespace prism::validation {
+namespace {
+
+namespace fs = std::filesystem;
+using math::Vec4;
+using nlohmann::json;
+
+const char* spaceName(ColorSpace s) { return s == ColorSpace::Linear ? "linear" : "gamma"; }
+scene::ColorSpace sceneSpace(ColorSpace s) {
+  return s == ColorSpace::Linear ? scene::ColorSpace::Linear : scene::ColorSpace::Gamma;
+}
+ColorSpace compileSpace(scene::ColorSpace s) { return s == scene::ColorSpace::Linear ? ColorSpace::Linear : ColorSpace::Gamma; }
+
+std::string fileSafe(const std::string& text) {
+  std::string out;
+  for (char c : text) out += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.' ? c : '_';
+  return out;
+}
+
+std::string joined(const std::vector<std::string>& words) {
+  std::string out;
+  for (const std::string& w : words) out += (out.empty() ? "" : " ") + w;
+  return out.empty() ? "<no keywords>" : out;
+}
+
+std::vector<reference::PropertyDeclaration> declarations(const json& properties) {
+  std::vector<reference::PropertyDeclaration> out;
+  for (const json& p : properties) {
+    reference::PropertyDeclaration d;
+    d.name = p.value("name", "");
+    d.type = p.value("type", "");
+    const json& def = p.contains("default") ? p["default"] : json();
+    if (def.is_string()) d.texture = def.get<std::string>();
+    if (def.is_number()) d.numbers = {def.get<double>()};
+    if (def.is_array())
+      for (const json& v : def)
+        if (v.is_number()) d.numbers.push_back(v.get<double>());
+    while ((d.type == "Color" || d.type == "Vector") && d.numbers.size() < 4) d.numbers.push_back(d.numbers.size() == 3 ? 1 : 0);
+    for (const json& a : p.value("attributes", json::array())) {
+      d.gamma = d.gamma || a.value("name", "") == "Gamma";
+      d.hdr = d.hdr || a.value("name", "") == "HDR";
+    }
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
+// A shader loaded from a manifest folder, with what judging it needs.
+struct ShaderUnderTest {
+  std::unique_ptr<runtime::LoadedShader> loaded;
+  std::string manifestDirectory;
+  bool standardModel = false;
+  std::vector<reference::PropertyDeclaration> properties;
+};
+
+class Validator {
+ public:
+  Validator(const ValidationOptions& options, DiagnosticList& diagnostics) : options_(options), diagnostics_(diagnostics) {
+    report_.thresholdSteps = options.thresholdSteps;
+    textures_ = (fs::path(options.workDirectory) / "textures").string();
+  }
+
+  bool prepare() { return writeExerciseTextures(textures_, diagnostics_); }
+  // A .shader compiled for `space` into the work folder (once).
+  const ShaderUnderTest* compiled(const std::string& shaderPath, ColorSpace space);
+  const ShaderUnderTest* fromManifest(const std::string& manifestPath);
+  void exerciseEveryVariant(const ShaderUnderTest& shader);
+  bool validateSceneFile(const std::string& path, std::string manifestDirectory);
+  ValidationReport take() { return std::move(report_); }
+
+ private:
+  ValidationCase runCase(const scene::Scene& scene, const std::string& manifestDirectory,
+                         const std::optional<VariantId>& target, std::string name, bool strict);
+  bool judgeable(const scene::Scene& scene, const std::string& manifestDirectory);
+
+  const ValidationOptions& options_;
+  DiagnosticList& diagnostics_;
+  std::string textures_;
+  ValidationReport report_;
+  std::map<std::string, std::unique_ptr<ShaderUnderTest>> shaders_;  // by manifest path
+};
+
+bool Validator::judgeable(const scene::Scene& scene, const std::string& manifestDirectory) {
+  for (const scene::Object& o : scene.objects) {
+    const std::string manifest = (fs::path(manifestDirectory) / manifestFileName(o.material.shader)).string();
+    const ShaderUnderTest* s = shaders_.count(manifest) ? shaders_[manifest].get() : fromManifest(manifest);
+    if (!s || !s->standardModel) return false;
+  }
+  return true;
+}
+
+const ShaderUnderTest* Validator::fromManifest(const std::string& manifestPath) {
+  if (auto it = shaders_.find(manifestPath); it != shaders_.end()) return it->second.get();
+  auto loaded = runtime::loadManifest(manifestPath, diagnostics_);
+  if (!loaded) return nullptr;
+  auto s = std::make_unique<ShaderUnderTest>();
+  s->manifestDirectory = fs::path(manifestPath).parent_path().string();
+  s->properties = declarations(loaded->properties);
+  s->standardModel = options_.model == LightingModel::Standard ||
+                     (options_.model == LightingModel::Auto && usesStandardModel(loaded->source, options_.compile.includes));
+  s->loaded = std::make_unique<runtime::LoadedShader>(std::move(*loaded));
+  return (shaders_[manifestPath] = std::move(s)).get();
+}
+
+const ShaderUnderTest* Validator::compiled(const std::string& shaderPath, ColorSpace space) {
+  const std::string folder = (fs::path(options_.workDirectory) / "manifests" / spaceName(space)).string();
+  const std::string manifest = (fs::path(folder) / manifestFileName(shaderPath)).string();
+  if (auto it = shaders_.find(manifest); it != shaders_.end()) return it->second.get();
+  CompileOptions compile = options_.compile;
+  compile.colorSpace = space;
+  compile.noteDescriptorLayouts = false;
+  auto result = compileShader(shaderPath, compile, diagnostics_);
+  if (!result || diagnostics_.hasErrors() || !writeCompiledShader(*result, folder, diagnostics_)) return nullptr;
+  return fromManifest(manifest);
+}
+
+ValidationCase Validator::runCase(const scene::Scene& scene, const std::string& manifestDirectory,
+                                  const std::optional<VariantId>& target, std::string name, bool strict) {
+  ValidationCase c;
+  c.name = fileSafe(name);
+  c.colorSpace = scene.colorSpace == scene::ColorSpace::Linear ? "linear" : "gamma";
+  if (target) c.variants.push_back(*target);
+
+  runtime::RenderOptions render;
+  render.manifestDirectory = manifestDirectory;
+  render.device = options_.device;
+  render.floatTarget = true;
+  render.plan.strictVariants = strict;
+  DiagnosticList renderDiagnostics;
+  const auto gpu = runtime::renderScene(scene, render, renderDiagnostics);
+  for (const Diagnostic& d : renderDiagnostics)
+    if (d.severity == Severity::Error) c.failures.push_back("render: " + d.message);
+  if (!gpu) return c;
+  for (const std::string& m : gpu->validationMessages) c.failures.push_back("Vulkan validation: " + m);
+
+  // The frame must have drawn the variant it was built for, exactly.
+  if (target) {
+    const bool drawn = std::any_of(gpu->draws.begin(), gpu->draws.end(), [&](const runtime::DrawInfo& d) {
+      return d.pass == target->pass && d.keywords == target->keywords && d.exactVariant;
+    });
+    if (!drawn) c.failures.push_back("the scene did not draw pass " + std::to_string(target->pass) + " with " +
+                                     joined(target->keywords) + " exactly");
+  } else {
+    for (const runtime::VariantUse& u : gpu->stats.variantsUsed) c.variants.push_back({u.shader, u.pass, u.lightMode, u.keywords});
+  }
+  for (const std::string& f : gpu->stats.fallbacks) c.failures.push_back("variant fallback: " + f);
+
+  c.standardModel = judgeable(scene, manifestDirectory);
+  std::vector<reference::StandardMaterial> materials;
+  for (const scene::Object& o : scene.objects) {
+    const std::string manifest = (fs::path(manifestDirectory) / manifestFileName(o.material.shader)).string();
+    const ShaderUnderTest* s = fromManifest(manifest);
+    DiagnosticList materialDiagnostics;
+    auto m = reference::resolveStandardMaterial(scene, o.material, s ? s->properties : std::vector<reference::PropertyDeclaration>{},
+                                                materialDiagnostics);
+    if (!m) {
+      c.failures.push_back("reference: cannot resolve the material of '" + o.name + "'");
+      return c;
+    }
+    materials.push_back(std::move(*m));
+  }
+  DiagnosticList referenceDiagnostics;
+  const auto ref = reference::renderReference(scene, materials, {}, referenceDiagnostics);
+  for (const Diagnostic& d : referenceDiagnostics)
+    if (d.severity == Severity::Error) c.failures.push_back("reference: " + d.message);
+  if (!ref) return c;
+
+  const reference::ReferenceComparison diff = reference::compareWithReference(gpu->image, *ref, {options_.thresholdSteps, true});
+  c.metrics = diff.metrics;
+  c.coveredPixels = ref->coverage.coveredPixels();
+  c.gpu = reference::displayImage(gpu->image, scene.colorSpace);
+  c.reference = reference::displayImage(*ref);
+  c.heatMap = reference::errorHeatMap(diff, 3 * options_.thresholdSteps);
+
+  const reference::ComparisonMetrics& m = c.metrics;
+  char line[200];
+  if (m.nonFinite) c.failures.push_back(std::to_string(m.nonFinite) + " pixels are NaN or infinite");
+  if (c.coveredPixels == 0) c.failures.push_back("no object covers a pixel");
+  if (c.standardModel && m.maxSteps > options_.thresholdSteps) {
+    std::snprintf(line, sizeof line, "max error %.3f/255 at (%d, %d) is over %.3f/255 (%zu pixels, %.3f%%)", m.maxSteps,
+                  m.worstX, m.worstY, options_.thresholdSteps, m.overThreshold, 100 * m.shareOverThreshold());
+    c.failures.push_back(line);
+  }
+  if (!c.standardModel && c.coveredPixels && !scene.ambient.sky) {
+    // Something must have been drawn where the objects are.
+    const size_t pixels = static_cast<size_t>(scene.width) * scene.height;
+    const Vec4 clear = scene.camera.background;
+    size_t drawn = 0;
+    for (size_t i = 0; i < pixels; ++i) {
+      if (ref->coverage.object[i] < 0) continue;
+      const float* g = &gpu->image.pixels[i * 4];
+      const double bg[3] = {clear.x, clear.y, clear.z};
+      for (int k = 0; k < 3; ++k)
+        if (std::abs(reference::outputValue(g[k], scene.colorSpace) - bg[k]) > 0.5 / 255) {
+          ++drawn;
+          break;
+        }
+    }
+    if (drawn == 0) c.failures.push_back("nothing is drawn where the objects are");
+  }
+  // A golden image beside a scene file.
+  const std::string golden = scene.file + ".expected.png";
+  if (!target && fs::exists(golden)) {
+    DiagnosticList goldenDiagnostics;
+    if (auto expected = loadPng(golden, goldenDiagnostics)) {
+      const ImageComparison g = compareImages(c.gpu, *expected, 3.0 / 255, 1);
+      if (!g.sameSize || g.mismatched > g.pixels / 1000) {
+        std::snprintf(line, sizeof line, "differs from %s: %zu of %zu pixels off by more than 3/255", golden.c_str(),
+                      g.mismatched, g.pixels);
+        c.failures.push_back(line);
+      }
+    }
+  }
+  return c;
+}
+
+void Validator::exerciseEveryVariant(const ShaderUnderTest& shader) {
+  const runtime::LoadedShader& s = *shader.loaded;
+  const ColorSpace space = s.colorSpace == "linear" ? ColorSpace::Linear : ColorSpace::Gamma;
+  for (const runtime::LoadedPass& pass : s.passes)
+    for (const runtime::LoadedVariant& variant : pass.variants) {
+      const VariantId id{s.name, pass.index, pass.lightMode, variant.keywords};
+      auto exercise = exerciseScene(s.source, pass.lightMode, variant.keywords, sceneSpace(space), options_.width,
+                                    options_.height, textures_);
+      if (!exercise) {
+        report_.skipped.push_back({id, "LightMode '" + pass.lightMode + "' is not drawn by the forward renderer"});
+        continue;
+      }
+      ValidationCase c = runCase(exercise->scene, shader.manifestDirectory, id,
+                                 s.name + "-" + spaceName(space) + "-" + exercise->name, true);
+      c.scene = exercise->name;
+      c.description = exercise->description;
+      report_.cases.push_back(std::move(c));
+    }
+}
+
+bool Validator::validateSceneFile(const std::string& path, std::string manifestDirectory) {
+  auto scene = scene::loadScene(path, diagnostics_);
+  if (!scene) return false;
+  if (manifestDirectory.empty()) {
+    // Every shader the scene uses, compiled for its colour space.
+    for (const scene::Object& o : scene->objects) {
+      const ShaderUnderTest* s = compiled(o.material.shader, compileSpace(scene->colorSpace));
+      if (!s) return false;
+      manifestDirectory = s->manifestDirectory;
+    }
+  }
+  ValidationCase c = runCase(*scene, manifestDirectory, std::nullopt,
+                             fs::path(path).stem().stem().string() + "-" +
+                                 (scene->colorSpace == scene::ColorSpace::Linear ? "linear" : "gamma"),
+                             false);
+  c.scene = path;
+  c.description = "scene file";
+  report_.cases.push_back(std::move(c));
+  return true;
+}
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+}  // namespace
+
+bool ValidationReport::passed() const {
+  return std::all_of(cases.begin(), cases.end(), [](const ValidationCase& c) { return c.passed(); });
+}
+
+std::optional<ValidationReport> validate(const std::string& input, const ValidationOptions& options,
+                                         DiagnosticList& diagnostics) {
+  Validator validator(options, diagnostics);
+  if (!validator.prepare()) return std::nullopt;
+  std::vector<const ShaderUnderTest*> shaders;
+  std::string sceneManifests;  // with scene files: a given manifest folder serves them
+  if (!options.scenes.empty()) {
+    std::error_code error;
+    if (!input.empty() && fs::is_directory(input, error)) sceneManifests = input;
+    if (!input.empty() && endsWith(input, ".manifest.json")) sceneManifests = fs::path(input).parent_path().string();
+    for (const std::string& path : options.scenes)
+      if (!validator.validateSceneFile(path, sceneManifests)) return std::nullopt;
+  } else if (!input.empty()) {
+    std::error_code error;
+    if (fs::is_directory(input, error)) {
+      std::vector<std::string> manifests;
+      for (const auto& entry : fs::directory_iterator(input, error))
+        if (endsWith(entry.path().string(), ".manifest.json")) manifests.push_back(entry.path().string());
+      std::sort(manifests.begin(), manifests.end());
+      if (manifests.empty()) diagnostics.error({input, 0, 0}, "no *.manifest.json in this folder");
+      for (const std::string& m : manifests)
+        if (const ShaderUnderTest* s = validator.fromManifest(m)) shaders.push_back(s);
+    } else if (endsWith(input, ".manifest.json")) {
+      if (const ShaderUnderTest* s = validator.fromManifest(input)) shaders.push_back(s);
+    } else if (endsWith(input, ".shader")) {
+      if (!fs::exists(input, error)) diagnostics.error({input, 0, 0}, "cannot open file");
+      for (ColorSpace space : options.colorSpaces)
+        if (!diagnostics.hasErrors())
+          if (const ShaderUnderTest* s = validator.compiled(input, space)) shaders.push_back(s);
+    } else {
+      diagnostics.error({input, 0, 0}, "expected a .shader file, a .manifest.json or a folder of manifests");
+    }
+    if (diagnostics.hasErrors()) return std::nullopt;
+  }
+  for (const ShaderUnderTest* s : shaders) validator.exerciseEveryVariant(*s);
+  if (diagnostics.hasErrors()) return std::nullopt;
+  return validator.take();
+}
+
+}  // namespace prism::validation
