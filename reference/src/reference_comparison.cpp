@@ -81,15 +81,17 @@ Image displayImage(const Image& target, scene::ColorSpace space) {
   return out;
 }
 
-Image displayImage(const ReferenceImage& reference) {
+Image asTargetImage(const ReferenceImage& reference) {
   Image out = solidImage(reference.width, reference.height, 0, 0, 0, 1);
   for (size_t i = 0; i < reference.color.size(); ++i) {
-    out.pixels[i * 4] = static_cast<float>(outputValue(reference.color[i].x, reference.colorSpace));
-    out.pixels[i * 4 + 1] = static_cast<float>(outputValue(reference.color[i].y, reference.colorSpace));
-    out.pixels[i * 4 + 2] = static_cast<float>(outputValue(reference.color[i].z, reference.colorSpace));
+    out.pixels[i * 4] = static_cast<float>(reference.color[i].x);
+    out.pixels[i * 4 + 1] = static_cast<float>(reference.color[i].y);
+    out.pixels[i * 4 + 2] = static_cast<float>(reference.color[i].z);
   }
   return out;
 }
+
+Image displayImage(const ReferenceImage& reference) { return displayImage(asTargetImage(reference), reference.colorSpace); }
 
 Image errorHeatMap(const ReferenceComparison& comparison, double fullScaleSteps) {
   Image out = solidImage(std::max(comparison.width, 1), std::max(comparison.height, 1), 0, 0, 0, 1);

@@ -18,7 +18,7 @@ std::string number(double value, int decimals) {
 std::string keywords(const VariantId& v) {
   std::string out;
   for (const std::string& k : v.keywords) out += (out.empty() ? "" : " ") + k;
-  return out.empty() ? "<no keywords>" : out;
+  return out.empty() ? "(no keywords)" : out;
 }
 
 std::string variantsText(const ValidationCase& c) {

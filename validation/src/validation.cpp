@@ -33,7 +33,7 @@ std::string fileSafe(const std::string& text) {
 std::string joined(const std::vector<std::string>& words) {
   std::string out;
   for (const std::string& w : words) out += (out.empty() ? "" : " ") + w;
-  return out.empty() ? "<no keywords>" : out;
+  return out.empty() ? "(no keywords)" : out;
 }
 
 std::vector<reference::PropertyDeclaration> declarations(const json& properties) {

@@ -49,6 +49,10 @@ struct ReferenceComparison {
 ReferenceComparison compareWithReference(const Image& gpu, const ReferenceImage& reference,
                                          const ComparisonOptions& options);
 
+// The reference as the RGBA32F image a GPU returns (alpha 1), e.g. to compare
+// one reference with another: same model against ground truth.
+Image asTargetImage(const ReferenceImage& reference);
+
 // What an 8-bit target would show, for PNGs: clamped, sRGB-encoded in linear scenes.
 double outputValue(double targetValue, scene::ColorSpace colorSpace);
 Image displayImage(const Image& target, scene::ColorSpace colorSpace);

@@ -1,0 +1,72 @@
+// The validation report's text formats against golden files
+// (tests/golden/validation/report.expected.*). Re-bless with PRISM_BLESS=1.
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "prism/validation/report_format.h"
+#include "run_command.h"
+
+namespace prism::validation {
+namespace {
+
+ValidationReport sampleReport() {
+  ValidationReport r;
+  r.thresholdSteps = 1;
+  ValidationCase pass;
+  pass.name = "Custom_Shader-gamma-forwardadd-point";
+  pass.scene = "forwardadd-point";
+  pass.description = "a point light of range 3.5 close to the objects";
+  pass.colorSpace = "gamma";
+  pass.variants = {{"Custom/Shader", 1, "ForwardAdd", {"POINT"}}};
+  pass.standardModel = true;
+  pass.metrics.sameSize = true;
+  pass.metrics.pixels = 16384;
+  pass.metrics.compared = 15000;
+  pass.metrics.maxSteps = 0.0987654;
+  pass.metrics.meanSteps = 0.00131;
+  pass.metrics.maxLinear = 0.000321;
+  pass.metrics.psnr = 97.54321;
+  pass.coveredPixels = 9000;
+  ValidationCase fail = pass;
+  fail.name = "Custom_Shader-gamma-forwardadd-spot";
+  fail.scene = "forwardadd-spot";
+  fail.variants = {{"Custom/Shader", 1, "ForwardAdd", {"SPOT"}}};
+  fail.metrics.maxSteps = 81.019;
+  fail.metrics.overThreshold = 5520;
+  fail.failures = {"max error 81.019/255 at (38, 55) is over 1.000/255 (5520 pixels, 36.800%)"};
+  ValidationCase checks;
+  checks.name = "Unlit-gamma-forwardbase";
+  checks.scene = "forwardbase";
+  checks.description = "render checks <only>";
+  checks.colorSpace = "gamma";
+  checks.variants = {{"Unlit", 0, "ForwardBase", {}}};
+  checks.metrics.psnr = std::numeric_limits<double>::infinity();
+  r.cases = {pass, fail, checks};
+  r.skipped = {{{"Custom/Shader", 2, "ShadowCaster", {}}, "LightMode 'ShadowCaster' is not drawn by the forward renderer"}};
+  return r;
+}
+
+void expectGolden(const std::string& text, const std::string& file) {
+  const std::string path = std::string(test::sourceDir()) + "/tests/golden/validation/" + file;
+  if (test::blessing()) {
+    test::writeFile(path, text);
+    return;
+  }
+  EXPECT_EQ(text, test::readFileOrEmpty(path)) << "re-bless with PRISM_BLESS=1 after an intended change: " << path;
+}
+
+TEST(ValidationReportFormat, MarkdownMatchesGolden) { expectGolden(reportMarkdown(sampleReport()), "report.expected.md"); }
+TEST(ValidationReportFormat, HtmlMatchesGolden) { expectGolden(reportHtml(sampleReport()), "report.expected.html"); }
+TEST(ValidationReportFormat, JsonMatchesGolden) { expectGolden(reportJson(sampleReport()), "report.expected.json"); }
+
+TEST(ValidationReportFormat, PassesOnlyWithoutFailures) {
+  ValidationReport r = sampleReport();
+  EXPECT_FALSE(r.passed());
+  r.cases.erase(r.cases.begin() + 1);
+  EXPECT_TRUE(r.passed());
+}
+
+}  // namespace
+}  // namespace prism::validation
