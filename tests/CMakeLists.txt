@@ -24,8 +24,10 @@ add_executable(prism_unit_tests
   unit/lighting_test.cpp
   unit/vulkan_test.cpp
   unit/uniform_writer_test.cpp
+  unit/reference_test.cpp
+  unit/validation_report_test.cpp
 )
-target_link_libraries(prism_unit_tests PRIVATE prism_cli prism_runtime prism_test_support GTest::gtest_main prism_warnings)
+target_link_libraries(prism_unit_tests PRIVATE prism_cli prism_runtime prism_reference prism_test_support GTest::gtest_main prism_warnings)
 gtest_discover_tests(prism_unit_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(prism_golden_tests golden/golden_test.cpp)
@@ -46,3 +48,9 @@ if(PRISM_FUZZ)
   target_link_libraries(prism_parser_fuzzer PRIVATE prism_compiler)
   target_link_options(prism_parser_fuzzer PRIVATE -fsanitize=fuzzer)
 endif()
+
+# `prism validate` over the tutorial shader and the example scenes, against the CPU reference.
+add_executable(prism_validation_tests validation/validation_test.cpp)
+target_link_libraries(prism_validation_tests PRIVATE prism_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
+gtest_discover_tests(prism_validation_tests TEST_PREFIX "validation." DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST
+  PROPERTIES LABELS validation)

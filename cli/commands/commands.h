@@ -15,5 +15,6 @@ int runCompileCommand(const std::vector<std::string>& args);
 int runReflectCommand(const std::vector<std::string>& args);
 int runRenderCommand(const std::vector<std::string>& args);
 int runCollectCommand(const std::vector<std::string>& args);
+int runValidateCommand(const std::vector<std::string>& args);
 
 }  // namespace prism::cli
