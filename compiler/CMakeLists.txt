@@ -15,6 +15,7 @@ add_library(prism_compiler
   src/shader_variants.cpp
   src/shaderlab_json.cpp
   src/atomic_file.cpp
+  src/depfile.cpp
   src/content_hash.cpp
   src/source_files.cpp
   src/program_pragmas.cpp
@@ -25,14 +26,17 @@ add_library(prism_compiler
   src/compile_cache.cpp
   src/compile_pipeline.cpp
 )
-target_include_directories(prism_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(prism_compiler PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(prism_compiler PROPERTIES EXPORT_NAME compiler)
+add_library(Prism::compiler ALIAS prism_compiler)
 target_compile_definitions(prism_compiler PRIVATE
   ENABLE_HLSL
   PRISM_VERSION="${PROJECT_VERSION}"
   PRISM_SHADERLIB_DIR="${PROJECT_SOURCE_DIR}/shaderlib")
 target_link_libraries(prism_compiler
   PUBLIC prism_variants prism_diagnostics nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE prism_warnings
+  PRIVATE $<BUILD_INTERFACE:prism_warnings>
           glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits glslang::HLSL
           SPIRV-Tools-opt SPIRV-Tools-static
           spirv-cross-glsl spirv-cross-hlsl spirv-cross-msl spirv-cross-core)

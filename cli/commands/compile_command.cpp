@@ -10,8 +10,10 @@
 #include "../command_line.h"
 #include "../diagnostics_output.h"
 #include "commands.h"
+#include "prism/compiler/atomic_file.h"
 #include "prism/compiler/compile_cache.h"
 #include "prism/compiler/compile_pipeline.h"
+#include "prism/compiler/depfile.h"
 #include "prism/compiler/parallel.h"
 
 namespace prism::cli {
@@ -35,6 +37,8 @@ options:
   --cache DIR                  compile cache folder (default $XDG_CACHE_HOME/prism or ~/.cache/prism)
   --no-cache                   compile everything, read and write no cache
   --max-variants N             refuse a pass with more than N variants (default 65536)
+  --depfile FILE               write a Make-format dependency file: the manifest depends on
+                               every file the build read (one input file only)
   --json                       print statistics as JSON
   --diagnostics-format FORMAT  text (default) or json, for messages on stderr
   -h, --help                   show this help
@@ -73,7 +77,7 @@ int runCompileCommand(const std::vector<std::string>& args) {
       args,
       {{"o", true}, {"output", true}, {"I", true, true}, {"j", true}, {"jobs", true}, {"O", true, false, true},
        {"optimize", true}, {"strip-debug"}, {"color-space", true}, {"emit", true}, {"cache", true}, {"no-cache"},
-       {"max-variants", true}, {"json"}, {"diagnostics-format", true}, {"help"}, {"h"}},
+       {"max-variants", true}, {"depfile", true}, {"json"}, {"diagnostics-format", true}, {"help"}, {"h"}},
       error);
   if (!parsed) return usageError(error);
   if (parsed->has("help") || parsed->has("h")) {
@@ -83,6 +87,8 @@ int runCompileCommand(const std::vector<std::string>& args) {
   if (parsed->positional.empty()) return usageError("no input files");
   const auto output = parsed->value("o") ? parsed->value("o") : parsed->value("output");
   if (!output) return usageError("no output folder: give -o DIR");
+  const auto depfile = parsed->value("depfile");
+  if (depfile && parsed->positional.size() != 1) return usageError("--depfile takes one input file");
 
   CompileOptions options;
   options.includes.includeDirs = parsed->values("I");
@@ -135,6 +141,10 @@ int runCompileCommand(const std::vector<std::string>& args) {
   for (const std::string& path : parsed->positional) {
     DiagnosticList diagnostics;
     auto built = buildShader(path, options, *output, diagnostics);
+    const std::string manifest = *output + "/" + manifestFileName(path);
+    std::string why;
+    if (built && depfile && !writeFileAtomically(*depfile, makeDepfile(manifest, built->dependencies), why))
+      diagnostics.error({*depfile, 0, 0}, why);
     diagnostics.sortByLocation();
     writeDiagnostics(std::cerr, diagnostics, format);
     if (!built || diagnostics.hasErrors()) {
@@ -143,7 +153,7 @@ int runCompileCommand(const std::vector<std::string>& args) {
     }
     const CompileStats& s = built->stats;
     stats.push_back({{"file", path},
-                     {"manifest", *output + "/" + manifestFileName(path)},
+                     {"manifest", manifest},
                      {"upToDate", built->upToDate},
                      {"variants", s.variants},
                      {"stagePrograms", s.stagePrograms},
@@ -156,11 +166,11 @@ int runCompileCommand(const std::vector<std::string>& args) {
                      {"seconds", s.seconds},
                      {"compileSeconds", s.compileSeconds}});
     if (!json && built->upToDate) {
-      std::cout << path << ": up to date -> " << *output << "/" << manifestFileName(path) << "\n";
+      std::cout << path << ": up to date -> " << manifest << "\n";
     } else if (!json) {
       std::cout << path << ": " << s.variants << " variants, " << s.uniqueStagePrograms << " unique stage programs ("
                 << s.compiled << " compiled, " << s.cacheHits << " from cache), " << s.blobs << " blobs, " << s.bytes
-                << " bytes -> " << *output << "/" << manifestFileName(path) << "\n";
+                << " bytes -> " << manifest << "\n";
     }
   }
   if (json) std::cout << (parsed->positional.size() == 1 && !stats.empty() ? stats[0] : stats).dump(2) << '\n';

@@ -10,6 +10,7 @@
 #include "prism/compiler/compile_pipeline.h"
 #include "prism/compiler/content_hash.h"
 #include "run_command.h"
+#include "temp_dir.h"
 
 namespace prism {
 namespace {
@@ -28,21 +29,7 @@ CompileOptions baseOptions() {
   return options;
 }
 
-// A fresh folder under the system temp folder, removed with the fixture.
-class TempDir {
- public:
-  TempDir() {
-    static int counter = 0;
-    path_ = fs::temp_directory_path() / ("prism-compile-test-" + std::to_string(getpid()) + "-" + std::to_string(counter++));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  std::string str() const { return path_.string(); }
-
- private:
-  fs::path path_;
-};
+using test::TempDir;
 
 std::vector<std::string> messages(const DiagnosticList& diagnostics) {
   std::vector<std::string> out;
