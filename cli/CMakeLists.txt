@@ -7,6 +7,7 @@ add_library(prism_cli
   commands/compile_command.cpp
   commands/reflect_command.cpp
   commands/render_command.cpp
+  commands/embed_command.cpp
 )
 target_include_directories(prism_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(prism_cli PUBLIC prism_compiler prism_runtime nlohmann_json::nlohmann_json PRIVATE prism_warnings)
@@ -14,3 +15,4 @@ target_link_libraries(prism_cli PUBLIC prism_compiler prism_runtime nlohmann_jso
 add_executable(prism main.cpp)
 target_compile_definitions(prism PRIVATE PRISM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(prism PRIVATE prism_cli prism_warnings)
+add_executable(Prism::prism ALIAS prism)

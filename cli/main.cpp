@@ -15,6 +15,7 @@ commands:
   compile    compile every variant to SPIR-V with reflection and a manifest
   reflect    show the reflection of a manifest's blobs or of a .spv file
   render     render a scene on Vulkan to a PNG, with frame statistics
+  embed      write compiled shaders as C++ source, to load them from memory
 
 Run 'prism <command> --help' for the options of a command.
 )";
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
   if (command == "compile") return runCompileCommand(args);
   if (command == "reflect") return runReflectCommand(args);
   if (command == "render") return runRenderCommand(args);
+  if (command == "embed") return runEmbedCommand(args);
   std::cerr << "prism: unknown command '" << command << "'\n" << kUsage;
   return kExitUsage;
 }

@@ -17,6 +17,8 @@ add_executable(prism_unit_tests
   unit/cli_test.cpp
   unit/content_hash_test.cpp
   unit/compile_test.cpp
+  unit/depfile_test.cpp
+  unit/embed_test.cpp
   unit/mesh_test.cpp
   unit/image_test.cpp
   unit/lighting_test.cpp

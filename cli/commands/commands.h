@@ -14,5 +14,6 @@ int runVariantsCommand(const std::vector<std::string>& args);
 int runCompileCommand(const std::vector<std::string>& args);
 int runReflectCommand(const std::vector<std::string>& args);
 int runRenderCommand(const std::vector<std::string>& args);
+int runEmbedCommand(const std::vector<std::string>& args);
 
 }  // namespace prism::cli

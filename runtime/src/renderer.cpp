@@ -711,7 +711,7 @@ std::optional<RenderResult> renderScene(const scene::Scene& scene, const RenderO
   CompileOptions compile = options.compile;
   compile.colorSpace = scene.colorSpace == scene::ColorSpace::Linear ? ColorSpace::Linear : ColorSpace::Gamma;
   compile.noteDescriptorLayouts = false;
-  ShaderCache shaders(options.manifestDirectory, compile);
+  ShaderCache shaders({options.embeddedShaders, options.manifestDirectory}, compile);
   auto plan = planFrame(scene, infos, shaders, options.plan, diagnostics);
   if (!plan) return std::nullopt;
   for (const PlannedDraw& draw : plan->draws) {

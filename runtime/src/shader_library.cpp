@@ -2,11 +2,10 @@
 
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <functional>
-#include <sstream>
 
 #include "prism/compiler/content_hash.h"
+#include "prism/compiler/source_files.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -84,31 +83,44 @@ const LoadedPass* LoadedShader::passWithLightMode(const std::string& lightMode) 
 }
 
 std::optional<LoadedShader> loadManifest(const std::string& manifestPath, DiagnosticList& diagnostics) {
-  std::ifstream in(manifestPath);
-  if (!in) {
-    diagnostics.error({manifestPath, 0, 0}, "cannot open manifest");
-    return std::nullopt;
-  }
+  auto text = readSourceFile(manifestPath, diagnostics);
+  if (!text) return std::nullopt;
+  const fs::path folder = fs::path(manifestPath).parent_path();
+  const BlobLookup besideIt = [&](const std::string& hash) {
+    DiagnosticList unread;  // a missing blob is reported by the loader, with its hash
+    return readSourceFile((folder / blobFileName(hash)).string(), unread);
+  };
+  return loadManifestText(*text, manifestPath, besideIt, diagnostics);
+}
+
+std::optional<LoadedShader> loadManifestText(std::string_view manifestJson, const std::string& where,
+                                             const BlobLookup& blobs, DiagnosticList& diagnostics) {
   json manifest;
   try {
-    manifest = json::parse(in);
+    manifest = json::parse(manifestJson.begin(), manifestJson.end());
   } catch (const std::exception& e) {
-    diagnostics.error({manifestPath, 0, 0}, std::string("invalid manifest JSON: ") + e.what());
+    diagnostics.error({where, 0, 0}, std::string("invalid manifest JSON: ") + e.what());
     return std::nullopt;
   }
-  const fs::path folder = fs::path(manifestPath).parent_path();
-  const BlobSource readBlob = [&](const std::string& hash) -> std::optional<std::vector<uint32_t>> {
-    std::ifstream file(folder / blobFileName(hash), std::ios::binary);
-    if (!file) return std::nullopt;
-    std::ostringstream bytes;
-    bytes << file.rdbuf();
-    const std::string data = bytes.str();
-    if (data.size() % 4 != 0 || sha256Hex(data) != hash) return std::nullopt;  // blobs are trusted only by hash
-    std::vector<uint32_t> words(data.size() / 4);
-    std::memcpy(words.data(), data.data(), data.size());
+  const BlobSource checked = [&](const std::string& hash) -> std::optional<std::vector<uint32_t>> {
+    auto bytes = blobs(hash);
+    if (!bytes || bytes->size() % 4 != 0 || sha256Hex(*bytes) != hash) return std::nullopt;  // trusted only by hash
+    std::vector<uint32_t> words(bytes->size() / 4);
+    std::memcpy(words.data(), bytes->data(), bytes->size());
     return words;
   };
-  return fromJson(manifest, manifestPath, readBlob, diagnostics);
+  return fromJson(manifest, where, checked, diagnostics);
+}
+
+std::optional<LoadedShader> loadEmbeddedShader(const EmbeddedShader& shader, DiagnosticList& diagnostics) {
+  const BlobLookup linkedIn = [&](const std::string& hash) -> std::optional<std::string> {
+    for (size_t i = 0; i < shader.blobCount; ++i)
+      if (hash == shader.blobs[i].hash)
+        return std::string(reinterpret_cast<const char*>(shader.blobs[i].bytes), shader.blobs[i].size);
+    return std::nullopt;
+  };
+  return loadManifestText({reinterpret_cast<const char*>(shader.manifestJson), shader.manifestSize}, std::string("embedded ") + shader.manifestName,
+                          linkedIn, diagnostics);
 }
 
 std::optional<LoadedShader> compileAndLoad(const std::string& shaderPath, const CompileOptions& options,
@@ -125,10 +137,14 @@ std::optional<LoadedShader> compileAndLoad(const std::string& shaderPath, const 
 
 const LoadedShader* ShaderCache::get(const std::string& shaderPath, DiagnosticList& diagnostics) {
   if (auto it = shaders_.find(shaderPath); it != shaders_.end()) return it->second.get();
-  std::optional<LoadedShader> loaded =
-      manifestDirectory_
-          ? loadManifest((fs::path(*manifestDirectory_) / manifestFileName(shaderPath)).string(), diagnostics)
-          : compileAndLoad(shaderPath, options_, diagnostics);
+  const std::string manifestName = manifestFileName(shaderPath);
+  std::optional<LoadedShader> loaded;
+  if (const EmbeddedShader* embedded = sources_.embedded.find(manifestName))
+    loaded = loadEmbeddedShader(*embedded, diagnostics);
+  else if (sources_.manifestDirectory)
+    loaded = loadManifest((fs::path(*sources_.manifestDirectory) / manifestName).string(), diagnostics);
+  else
+    loaded = compileAndLoad(shaderPath, options_, diagnostics);
   auto& slot = shaders_[shaderPath];
   if (loaded) slot = std::make_unique<LoadedShader>(std::move(*loaded));
   return slot.get();

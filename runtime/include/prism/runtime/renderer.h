@@ -18,7 +18,8 @@
 namespace prism::runtime {
 
 struct RenderOptions {
-  std::optional<std::string> manifestDirectory;  // else shaders compile on the fly
+  EmbeddedShaders embeddedShaders;                // tried first (shader_library.h)
+  std::optional<std::string> manifestDirectory;  // then NAME.manifest.json here; else shaders compile on the fly
   CompileOptions compile;                         // for compiling on the fly
   vk::ContextOptions device;
   PlanOptions plan;

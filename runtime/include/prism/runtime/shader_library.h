@@ -1,14 +1,17 @@
 #pragma once
 // Shaders as the runtime sees them: a manifest's passes, their keyword space
 // for variant selection, and the SPIR-V and reflection of every blob. Loaded
-// from a manifest folder, or compiled on the fly from a .shader file; both go
-// through the manifest's JSON, so the two paths cannot drift apart.
+// from a manifest folder, from memory (embedded in the program), or compiled
+// on the fly from a .shader file; all go through the manifest's JSON, so the
+// paths cannot drift apart.
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -16,6 +19,7 @@
 #include "prism/compiler/compile_pipeline.h"
 #include "prism/compiler/reflection.h"
 #include "prism/diagnostics/diagnostic.h"
+#include "prism/runtime/embedded_shaders.h"
 #include "prism/variants/expansion.h"
 #include "prism/variants/selection.h"
 
@@ -54,20 +58,38 @@ struct LoadedShader {
 // A manifest written by `prism compile`; blobs are read from beside it.
 std::optional<LoadedShader> loadManifest(const std::string& manifestPath, DiagnosticList& diagnostics);
 
+// The bytes of the blob with this hash, or nullopt when there is none.
+using BlobLookup = std::function<std::optional<std::string>(const std::string& hash)>;
+
+// A manifest's JSON text with its blobs from `blobs`; each blob must match its
+// hash. `where` names the manifest in diagnostics.
+std::optional<LoadedShader> loadManifestText(std::string_view manifestJson, const std::string& where,
+                                             const BlobLookup& blobs, DiagnosticList& diagnostics);
+
+// A shader embedded by `prism embed`.
+std::optional<LoadedShader> loadEmbeddedShader(const EmbeddedShader& shader, DiagnosticList& diagnostics);
+
 // Compiles `shaderPath` in memory (no files written).
 std::optional<LoadedShader> compileAndLoad(const std::string& shaderPath, const CompileOptions& options,
                                            DiagnosticList& diagnostics);
 
-// Shaders by source path, each loaded once: from `manifestDirectory` when
-// given (NAME.manifest.json), else compiled on the fly.
+// Where compiled shaders come from, tried in this order by manifest name
+// (NAME.manifest.json for NAME.shader); a shader found in neither is compiled
+// on the fly.
+struct ShaderSources {
+  EmbeddedShaders embedded;
+  std::optional<std::string> manifestDirectory;
+};
+
+// Shaders by source path, each loaded once.
 class ShaderCache {
  public:
-  ShaderCache(std::optional<std::string> manifestDirectory, CompileOptions options)
-      : manifestDirectory_(std::move(manifestDirectory)), options_(std::move(options)) {}
+  ShaderCache(ShaderSources sources, CompileOptions options)
+      : sources_(std::move(sources)), options_(std::move(options)) {}
   const LoadedShader* get(const std::string& shaderPath, DiagnosticList& diagnostics);
 
  private:
-  std::optional<std::string> manifestDirectory_;
+  ShaderSources sources_;
   CompileOptions options_;
   std::map<std::string, std::unique_ptr<LoadedShader>> shaders_;
 };
