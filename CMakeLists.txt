@@ -29,6 +29,7 @@ if(PRISM_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
 find_package(nlohmann_json 3.10 REQUIRED)
 
 add_subdirectory(diagnostics)
@@ -37,6 +38,10 @@ add_subdirectory(compiler)
 add_subdirectory(runtime)
 add_subdirectory(cli)
 add_subdirectory(bench)
+
+# prism_add_shaders() in this tree too, with the prism built here.
+include(cmake/PrismShaders.cmake)
+include(cmake/PrismInstall.cmake)
 
 if(PRISM_BUILD_TESTS)
   enable_testing()

@@ -1,5 +1,8 @@
 add_library(prism_diagnostics
   src/diagnostic.cpp
 )
-target_include_directories(prism_diagnostics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(prism_diagnostics PRIVATE prism_warnings)
+target_include_directories(prism_diagnostics PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(prism_diagnostics PROPERTIES EXPORT_NAME diagnostics)
+add_library(Prism::diagnostics ALIAS prism_diagnostics)
+target_link_libraries(prism_diagnostics PRIVATE $<BUILD_INTERFACE:prism_warnings>)

@@ -19,8 +19,12 @@ add_library(prism_runtime
   src/uniform_writer.cpp
   src/renderer.cpp
   src/image_compare.cpp
+  src/embedded_source.cpp
 )
-target_include_directories(prism_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(prism_runtime PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(prism_runtime PROPERTIES EXPORT_NAME runtime)
+add_library(Prism::runtime ALIAS prism_runtime)
 target_link_libraries(prism_runtime
   PUBLIC prism_compiler prism_diagnostics Vulkan::Vulkan
-  PRIVATE prism_warnings)
+  PRIVATE $<BUILD_INTERFACE:prism_warnings>)

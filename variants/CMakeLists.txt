@@ -12,5 +12,8 @@ add_library(prism_variants
   src/selection.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_shortcuts.cpp
 )
-target_include_directories(prism_variants PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(prism_variants PUBLIC prism_diagnostics PRIVATE prism_warnings)
+target_include_directories(prism_variants PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(prism_variants PROPERTIES EXPORT_NAME variants)
+add_library(Prism::variants ALIAS prism_variants)
+target_link_libraries(prism_variants PUBLIC prism_diagnostics PRIVATE $<BUILD_INTERFACE:prism_warnings>)

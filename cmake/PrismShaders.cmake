@@ -1,0 +1,154 @@
+# prism_add_shaders(): compile ShaderLab shaders with `prism compile` as part
+# of a CMake build (docs/CMAKE.md).
+#
+#   prism_add_shaders(<target>
+#     SHADERS file...                      .shader files (relative to the current source folder)
+#     [INCLUDE_DIRS dir...]                prism compile -I, searched after each shader's own folder
+#     [COLLECTION file]                    prism compile --collection: only the variants it lists
+#     [OPTIMIZE none|size|performance]     prism compile --optimize (default performance)
+#     [OUTPUT_DIR dir]                     default ${CMAKE_CURRENT_BINARY_DIR}/prism/<target>
+#     [EMBED])                             also link the results into <target> as data
+#
+# One custom command per shader writes OUTPUT_DIR/NAME.manifest.json and
+# OUTPUT_DIR/blobs/; `prism compile --depfile` tells the build every file the
+# shader read, so editing an include reruns exactly the shaders that include
+# it. <target> depends on the results. EMBED generates OUTPUT_DIR/embed/
+# <name>_shaders.cpp and .h (<name> is <target> with characters other than
+# letters, digits and _ replaced by _), whose function <name>_shaders()
+# returns them as prism::runtime::EmbeddedShaders; <target> then links
+# Prism::runtime.
+#
+# Works with an installed Prism (find_package(Prism)) and inside Prism's own
+# build, where Prism::prism is the prism built there. PRISM_SHADER_CACHE_DIR
+# (default ${CMAKE_BINARY_DIR}/prism-cache) is the compile cache, which also
+# keeps the stamps that make a rerun with unchanged inputs a no-op.
+
+include_guard(GLOBAL)
+
+# Custom commands created below take their policies from here: DEPFILE paths
+# relative to the current binary folder, transformed for Ninja.
+cmake_policy(SET CMP0116 NEW)
+
+function(_prism_shaders_fail target message)
+  message(FATAL_ERROR "prism_add_shaders(${target}): ${message}")
+endfunction()
+
+# A name for the custom target that drives one call's commands, unique per call.
+function(_prism_shaders_driver_name target out)
+  set(name ${target}_prism_shaders)
+  set(n 1)
+  while(TARGET ${name})
+    math(EXPR n "${n} + 1")
+    set(name ${target}_prism_shaders_${n})
+  endwhile()
+  set(${out} ${name} PARENT_SCOPE)
+endfunction()
+
+function(prism_add_shaders target)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "EMBED" "COLLECTION;OPTIMIZE;OUTPUT_DIR" "SHADERS;INCLUDE_DIRS")
+  if(NOT TARGET ${target})
+    _prism_shaders_fail(${target} "'${target}' is not a target: create it first (add_executable, add_library or add_custom_target)")
+  endif()
+  if(arg_UNPARSED_ARGUMENTS)
+    _prism_shaders_fail(${target} "unknown arguments: ${arg_UNPARSED_ARGUMENTS}")
+  endif()
+  if(arg_KEYWORDS_MISSING_VALUES)
+    _prism_shaders_fail(${target} "${arg_KEYWORDS_MISSING_VALUES} needs a value")
+  endif()
+  if(NOT arg_SHADERS)
+    _prism_shaders_fail(${target} "SHADERS is missing: name at least one .shader file")
+  endif()
+  if(NOT DEFINED arg_OPTIMIZE)
+    set(arg_OPTIMIZE performance)
+  elseif(NOT arg_OPTIMIZE MATCHES "^(none|size|performance)$")
+    _prism_shaders_fail(${target} "OPTIMIZE is none, size or performance, got '${arg_OPTIMIZE}'")
+  endif()
+  if(NOT TARGET Prism::prism)
+    _prism_shaders_fail(${target} "there is no Prism::prism executable: call find_package(Prism CONFIG REQUIRED) first")
+  endif()
+  if(arg_EMBED)
+    get_target_property(type ${target} TYPE)
+    if(NOT type MATCHES "^(EXECUTABLE|STATIC_LIBRARY|SHARED_LIBRARY|MODULE_LIBRARY|OBJECT_LIBRARY)$")
+      _prism_shaders_fail(${target} "EMBED needs an executable or library to compile the shaders into, '${target}' is ${type}")
+    endif()
+    get_target_property(embedded ${target} PRISM_EMBEDDED)
+    if(embedded)
+      _prism_shaders_fail(${target} "EMBED was given in an earlier call for this target: embed all its shaders in one call")
+    endif()
+  endif()
+
+  if(DEFINED arg_OUTPUT_DIR)
+    get_filename_component(out "${arg_OUTPUT_DIR}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_BINARY_DIR}")
+  else()
+    set(out "${CMAKE_CURRENT_BINARY_DIR}/prism/${target}")
+  endif()
+  if(DEFINED PRISM_SHADER_CACHE_DIR)
+    set(cache "${PRISM_SHADER_CACHE_DIR}")
+  else()
+    set(cache "${CMAKE_BINARY_DIR}/prism-cache")
+  endif()
+
+  set(options --optimize ${arg_OPTIMIZE} --cache "${cache}")
+  foreach(dir IN LISTS arg_INCLUDE_DIRS)
+    get_filename_component(dir "${dir}" ABSOLUTE)
+    list(APPEND options -I "${dir}")
+  endforeach()
+  set(collection "")
+  if(DEFINED arg_COLLECTION)
+    get_filename_component(collection "${arg_COLLECTION}" ABSOLUTE)
+    list(APPEND options --collection "${collection}")
+  endif()
+  # Ninja restats outputs: a rerun whose stamp says "up to date" leaves the
+  # manifest alone, and nothing after it reruns. Other generators compare
+  # times only, so there the manifest is touched to show the rule has run.
+  set(mark_done "")
+  if(NOT CMAKE_GENERATOR MATCHES "Ninja")
+    set(mark_done COMMAND "${CMAKE_COMMAND}" -E touch_nocreate)
+  endif()
+
+  set(manifests "")
+  foreach(shader IN LISTS arg_SHADERS)
+    get_filename_component(shader "${shader}" ABSOLUTE)
+    get_filename_component(stem "${shader}" NAME_WLE)
+    set(manifest "${out}/${stem}.manifest.json")
+    if(manifest IN_LIST manifests)
+      _prism_shaders_fail(${target} "two shaders named '${stem}' would both write ${manifest}: compile one of them in another call with its own OUTPUT_DIR")
+    endif()
+    list(APPEND manifests "${manifest}")
+    set(mark "")
+    if(mark_done)
+      set(mark ${mark_done} "${manifest}")
+    endif()
+    add_custom_command(
+      OUTPUT "${manifest}"
+      COMMAND Prism::prism compile "${shader}" -o "${out}" ${options} --depfile "${manifest}.d"
+      ${mark}
+      DEPENDS "${shader}" ${collection} Prism::prism
+      DEPFILE "${manifest}.d"
+      COMMENT "Compiling shader ${stem}"
+      VERBATIM)
+  endforeach()
+  set_property(TARGET ${target} APPEND PROPERTY PRISM_MANIFESTS ${manifests})
+
+  _prism_shaders_driver_name(${target} driver)
+  add_custom_target(${driver} DEPENDS ${manifests})
+  add_dependencies(${target} ${driver})
+
+  if(arg_EMBED)
+    string(MAKE_C_IDENTIFIER "${target}" name)
+    set(function ${name}_shaders)
+    set(source "${out}/embed/${function}.cpp")
+    set(header "${out}/embed/${function}.h")
+    add_custom_command(
+      OUTPUT "${source}" "${header}"
+      COMMAND "${CMAKE_COMMAND}" -E make_directory "${out}/embed"
+      COMMAND Prism::prism embed ${manifests} -o "${source}" --header "${header}" --function ${function}
+      DEPENDS ${manifests} Prism::prism
+      COMMENT "Embedding shaders in ${target}"
+      VERBATIM)
+    target_sources(${target} PRIVATE "${source}" "${header}")
+    target_include_directories(${target} PRIVATE "${out}/embed")
+    target_link_libraries(${target} PRIVATE Prism::runtime)
+    set_property(TARGET ${target} PROPERTY PRISM_EMBEDDED TRUE)
+  endif()
+endfunction()
