@@ -5,6 +5,8 @@ set -euo pipefail
 
 packages=(
   cmake ninja-build g++ pkg-config
+  # the CMake integration test builds examples/cmake-consumer with Ninja and with Unix Makefiles
+  make
   nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   # the compiler: glslang in process, SPIRV-Tools, SPIRV-Cross (static C++ libraries)

@@ -8,6 +8,13 @@ target_compile_definitions(prism_test_support PUBLIC
   PRISM_EXECUTABLE="$<TARGET_FILE:prism>")
 add_dependencies(prism_test_support prism)
 
+# The golden image rule, for the render tests and for scripts.
+add_library(prism_golden_image STATIC support/golden_image.cpp)
+target_include_directories(prism_golden_image PUBLIC support)
+target_link_libraries(prism_golden_image PUBLIC prism_runtime PRIVATE prism_warnings)
+add_executable(prism_compare_golden support/compare_golden_main.cpp)
+target_link_libraries(prism_compare_golden PRIVATE prism_golden_image prism_warnings)
+
 add_executable(prism_unit_tests
   unit/variants_test.cpp
   unit/shortcut_table_test.cpp
@@ -19,6 +26,7 @@ add_executable(prism_unit_tests
   unit/compile_test.cpp
   unit/depfile_test.cpp
   unit/embed_test.cpp
+  unit/embedded_build_test.cpp
   unit/mesh_test.cpp
   unit/image_test.cpp
   unit/lighting_test.cpp
@@ -27,6 +35,9 @@ add_executable(prism_unit_tests
 )
 target_link_libraries(prism_unit_tests PRIVATE prism_cli prism_runtime prism_test_support GTest::gtest_main prism_warnings)
 gtest_discover_tests(prism_unit_tests DISCOVERY_TIMEOUT 60)
+# prism_add_shaders in this tree: the tutorial shader compiled by the build
+# and linked into the unit tests (unit/embedded_build_test.cpp).
+prism_add_shaders(prism_unit_tests EMBED SHADERS "${PROJECT_SOURCE_DIR}/examples/tutorial/My First Lighting Shader.shader")
 
 add_executable(prism_golden_tests golden/golden_test.cpp)
 target_link_libraries(prism_golden_tests PRIVATE prism_test_support GTest::gtest_main)
@@ -34,8 +45,15 @@ target_link_libraries(prism_golden_tests PRIVATE prism_test_support GTest::gtest
 gtest_discover_tests(prism_golden_tests TEST_PREFIX "golden." DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
 
 add_executable(prism_render_tests golden/render_test.cpp)
-target_link_libraries(prism_render_tests PRIVATE prism_runtime prism_test_support GTest::gtest_main)
+target_link_libraries(prism_render_tests PRIVATE prism_golden_image prism_test_support GTest::gtest_main)
 gtest_discover_tests(prism_render_tests TEST_PREFIX "render." DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
+
+# The CMake integration end to end: install this build, then build and run
+# examples/cmake-consumer against it with Ninja and with Unix Makefiles.
+add_test(NAME cmake.consumer
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake/consumer_test.sh
+          ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/examples/cmake-consumer $<TARGET_FILE:prism_compare_golden>)
+set_tests_properties(cmake.consumer PROPERTIES LABELS cmake TIMEOUT 600)
 
 if(PRISM_FUZZ)
   add_executable(prism_parser_fuzzer fuzz/parser_fuzzer.cpp)

@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "prism/runtime/image_compare.h"
+#include "golden_image.h"
 #include "run_command.h"
 
 namespace fs = std::filesystem;
@@ -61,10 +61,8 @@ TEST_P(Render, MatchesGoldenImageAndStatistics) {
   EXPECT_EQ(stats, nlohmann::json::parse(prism::test::readFileOrEmpty(full + ".expected.stats.json")));
   auto expected = prism::loadPng(full + ".expected.png", diagnostics);
   ASSERT_TRUE(expected);
-  const prism::ImageComparison c = prism::compareImages(*actual, *expected, 3.0 / 255, 1);
-  ASSERT_TRUE(c.sameSize);
-  EXPECT_LE(c.mismatched, c.pixels / 1000) << "max error " << c.maxError * 255 << "/255, mean " << c.meanError * 255
-                                           << "/255, PSNR " << c.psnr << " dB";
+  const prism::test::GoldenMatch match = prism::test::matchGoldenImage(*actual, *expected);
+  EXPECT_TRUE(match.matches) << match.summary;
   fs::remove(out);
 }
 

@@ -1,0 +1,119 @@
+#!/usr/bin/env bash
+# The CMake integration end to end (docs/CMAKE.md):
+#   consumer_test.sh PRISM_BUILD_DIR CONSUMER_SOURCE_DIR COMPARE_GOLDEN_TOOL
+# installs the Prism build to a temporary prefix, then, for Ninja and for
+# Unix Makefiles, builds a copy of examples/cmake-consumer against it and checks
+#   - a second build does no work;
+#   - touching the .cginc that only Lambert.shader includes reruns Lambert's
+#     compile and not Unlit's, and the build after that does no work again;
+#   - the program's render matches scene.json.expected.png (the render tests'
+#     rule), with the Vulkan validation layers on;
+# and that bad prism_add_shaders arguments stop the configure with a message.
+# PRISM_BLESS=1 rewrites the golden image from the Ninja build's render.
+set -euo pipefail
+
+build_dir=$1 consumer=$2 compare=$3
+work=$(mktemp -d "${TMPDIR:-/tmp}/prism-cmake-consumer.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+
+fail() { echo "consumer_test: $*" >&2; exit 1; }
+step() { echo "== $*"; }
+
+step "install $build_dir to $work/prefix"
+cmake --install "$build_dir" --prefix "$work/prefix" >"$work/install.log" || { cat "$work/install.log"; fail "install failed"; }
+[[ -x "$work/prefix/bin/prism" ]] || fail "no bin/prism in the installed tree"
+
+# The commands a build ran, one per line, from its progress lines
+# ("[1/5] Compiling shader Lambert", "[ 33%] Compiling shader Lambert").
+ran() { sed -n 's/^\[[^]]*\] //p' | grep -v '^Built target' || true; }
+# The shaders a build compiled, sorted.
+compiled_shaders() { ran | sed -n 's/^Compiling shader //p' | sort | tr '\n' ' '; }
+
+check_generator() {
+  local generator=$1 name=$2
+  local src="$work/$name/src" bin="$work/$name/build"
+  mkdir -p "$work/$name"
+  cp -r "$consumer" "$src"
+  local cginc="$src/shaders/Lambert Lighting.cginc"
+  local build=(cmake --build "$bin")
+
+  step "$generator: configure and build"
+  cmake -S "$src" -B "$bin" -G "$generator" -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/$name.configure.log" 2>&1 ||
+    { cat "$work/$name.configure.log"; fail "$generator: configure failed"; }
+  "${build[@]}" >"$work/$name.build1.log" 2>&1 || { cat "$work/$name.build1.log"; fail "$generator: build failed"; }
+  [[ $(compiled_shaders <"$work/$name.build1.log") == "Lambert Unlit " ]] ||
+    { cat "$work/$name.build1.log"; fail "$generator: the first build did not compile both shaders"; }
+
+  step "$generator: a second build does no work"
+  if [[ $generator == Ninja ]]; then
+    local plan
+    plan=$(ninja -C "$bin" -n -d explain 2>&1 | grep -v '^ninja: Entering directory')
+    [[ $plan == "ninja: no work to do." ]] || { echo "$plan"; fail "Ninja: a second build has work to do"; }
+  fi
+  "${build[@]}" >"$work/$name.build2.log" 2>&1 || { cat "$work/$name.build2.log"; fail "$generator: build failed"; }
+  [[ -z $(ran <"$work/$name.build2.log") ]] || { cat "$work/$name.build2.log"; fail "$generator: a second build ran commands"; }
+
+  step "$generator: touching the included .cginc reruns only Lambert, its includer"
+  local unlit="$bin/manifests/Unlit.manifest.json"
+  local unlit_time
+  unlit_time=$(stat -c %.9Y "$unlit")
+  sleep 1  # a coarse file system clock must see the touch as newer
+  touch "$cginc"
+  if [[ $generator == Ninja ]]; then
+    [[ $(ninja -C "$bin" -n | compiled_shaders) == "Lambert " ]] ||
+      fail "Ninja: after the touch, the build plans another set of shader compiles"
+  fi
+  "${build[@]}" >"$work/$name.build3.log" 2>&1 || { cat "$work/$name.build3.log"; fail "$generator: build failed"; }
+  [[ $(compiled_shaders <"$work/$name.build3.log") == "Lambert " ]] ||
+    { cat "$work/$name.build3.log"; fail "$generator: after the touch, not exactly Lambert was compiled"; }
+  [[ $(stat -c %.9Y "$unlit") == "$unlit_time" ]] ||
+    fail "$generator: Unlit's manifest was rewritten"
+  if [[ $generator == Ninja ]]; then
+    # Lambert's rule found its stamp current and left the manifest alone, so
+    # Ninja (restat) ran nothing after it.
+    [[ $(ran <"$work/$name.build3.log") == "Compiling shader Lambert" ]] ||
+      { cat "$work/$name.build3.log"; fail "Ninja: more than Lambert's compile ran after the touch"; }
+  fi
+  "${build[@]}" >"$work/$name.build4.log" 2>&1 || { cat "$work/$name.build4.log"; fail "$generator: build failed"; }
+  [[ -z $(ran <"$work/$name.build4.log") ]] ||
+    { cat "$work/$name.build4.log"; fail "$generator: the build after the touch's rebuild ran commands"; }
+
+  step "$generator: render and compare with the golden image"
+  local png="$work/$name.png"
+  "$bin/render-scene" "$src/scene.json" "$png" || fail "$generator: render-scene failed"
+  if [[ ${PRISM_BLESS:-0} == 1 && $generator == Ninja ]]; then
+    cp "$png" "$consumer/scene.json.expected.png"
+  fi
+  "$compare" "$png" "$consumer/scene.json.expected.png" || fail "$generator: the render does not match its golden image"
+}
+
+# Configures a project whose only call is prism_add_shaders(game ARGS...) and
+# expects it to fail with MESSAGE.
+check_bad_arguments() {
+  local message=$1
+  shift
+  local src="$work/bad/src" bin="$work/bad/build"
+  mkdir -p "$src"  # the build folder is kept: its cache spares the compiler checks
+  cat >"$src/CMakeLists.txt" <<CMAKE
+cmake_minimum_required(VERSION 3.20)
+project(BadArguments LANGUAGES CXX)
+find_package(Prism CONFIG REQUIRED)
+add_custom_target(game)
+prism_add_shaders(game $*)
+CMAKE
+  if cmake -S "$src" -B "$bin" -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/bad.log" 2>&1; then
+    fail "prism_add_shaders(game $*) configured without an error"
+  fi
+  # CMake wraps long messages; compare with the lines joined.
+  tr -s ' \n' ' ' <"$work/bad.log" | grep -qF "$message" || { cat "$work/bad.log"; fail "expected: $message"; }
+}
+
+step "bad prism_add_shaders arguments are configure errors"
+check_bad_arguments "prism_add_shaders(game): OPTIMIZE is none, size or performance, got 'fast'" OPTIMIZE fast SHADERS a.shader
+check_bad_arguments "prism_add_shaders(game): SHADERS is missing: name at least one .shader file" OPTIMIZE size
+check_bad_arguments "prism_add_shaders(game): unknown arguments: SHADER" SHADER a.shader
+check_bad_arguments "prism_add_shaders(game): EMBED needs an executable or library to compile the shaders into, 'game' is UTILITY" EMBED SHADERS a.shader
+
+check_generator Ninja ninja
+check_generator "Unix Makefiles" make
+echo "consumer_test: all checks passed"
