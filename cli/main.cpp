@@ -16,6 +16,7 @@ commands:
   reflect    show the reflection of a manifest's blobs or of a .spv file
   render     render a scene on Vulkan to a PNG, with frame statistics
   embed      write compiled shaders as C++ source, to load them from memory
+  collect    list the variants scenes draw with, for compile --collection
 
 Run 'prism <command> --help' for the options of a command.
 )";
@@ -44,6 +45,7 @@ int main(int argc, char** argv) {
   if (command == "reflect") return runReflectCommand(args);
   if (command == "render") return runRenderCommand(args);
   if (command == "embed") return runEmbedCommand(args);
+  if (command == "collect") return runCollectCommand(args);
   std::cerr << "prism: unknown command '" << command << "'\n" << kUsage;
   return kExitUsage;
 }

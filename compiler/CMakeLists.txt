@@ -25,6 +25,9 @@ add_library(prism_compiler
   src/manifest.cpp
   src/compile_cache.cpp
   src/compile_pipeline.cpp
+  src/json_document.cpp
+  src/variant_collection.cpp
+  src/variant_stripping.cpp
 )
 target_include_directories(prism_compiler PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -20,6 +20,7 @@ add_library(prism_runtime
   src/renderer.cpp
   src/image_compare.cpp
   src/embedded_source.cpp
+  src/variant_collector.cpp
 )
 target_include_directories(prism_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -37,6 +37,9 @@ options:
   --cache DIR                  compile cache folder (default $XDG_CACHE_HOME/prism or ~/.cache/prism)
   --no-cache                   compile everything, read and write no cache
   --max-variants N             refuse a pass with more than N variants (default 65536)
+  --collection FILE            compile only the variants this collection (prism collect) names;
+                               the others are stripped (repeatable: the union)
+  --always-include FILE        a collection whose variants are kept as well (repeatable)
   --depfile FILE               write a Make-format dependency file: the manifest depends on
                                every file the build read (one input file only)
   --json                       print statistics as JSON
@@ -77,7 +80,8 @@ int runCompileCommand(const std::vector<std::string>& args) {
       args,
       {{"o", true}, {"output", true}, {"I", true, true}, {"j", true}, {"jobs", true}, {"O", true, false, true},
        {"optimize", true}, {"strip-debug"}, {"color-space", true}, {"emit", true}, {"cache", true}, {"no-cache"},
-       {"max-variants", true}, {"depfile", true}, {"json"}, {"diagnostics-format", true}, {"help"}, {"h"}},
+       {"max-variants", true}, {"collection", true, true}, {"always-include", true, true}, {"depfile", true},
+       {"json"}, {"diagnostics-format", true}, {"help"}, {"h"}},
       error);
   if (!parsed) return usageError(error);
   if (parsed->has("help") || parsed->has("h")) {
@@ -132,6 +136,20 @@ int runCompileCommand(const std::vector<std::string>& args) {
     if (!parseDiagnosticsFormat(*text, format)) return usageError("--diagnostics-format is text or json, got '" + *text + "'");
   const bool json = parsed->has("json");
 
+  DiagnosticList setup;
+  for (const char* option : {"collection", "always-include"})
+    for (const std::string& path : parsed->values(option)) {
+      auto collection = readCollection(path, setup);
+      if (!collection) continue;
+      if (!options.keepOnly) options.keepOnly.emplace();
+      options.keepOnly->merge(*collection);
+      options.keepOnlyFiles.push_back(path);
+    }
+  if (setup.hasErrors()) {
+    writeDiagnostics(std::cerr, setup, format);
+    return kExitInputErrors;
+  }
+
   ProgressBar progress(!json && isatty(STDERR_FILENO));
   options.progress = [&](size_t done, size_t total) { progress.update(done, total); };
 
@@ -156,6 +174,7 @@ int runCompileCommand(const std::vector<std::string>& args) {
                      {"manifest", manifest},
                      {"upToDate", built->upToDate},
                      {"variants", s.variants},
+                     {"strippedVariants", s.strippedVariants},
                      {"stagePrograms", s.stagePrograms},
                      {"uniqueStagePrograms", s.uniqueStagePrograms},
                      {"compiled", s.compiled},
@@ -168,7 +187,9 @@ int runCompileCommand(const std::vector<std::string>& args) {
     if (!json && built->upToDate) {
       std::cout << path << ": up to date -> " << manifest << "\n";
     } else if (!json) {
-      std::cout << path << ": " << s.variants << " variants, " << s.uniqueStagePrograms << " unique stage programs ("
+      std::cout << path << ": " << s.variants << " variants";
+      if (options.keepOnly) std::cout << " (" << s.strippedVariants << " stripped)";
+      std::cout << ", " << s.uniqueStagePrograms << " unique stage programs ("
                 << s.compiled << " compiled, " << s.cacheHits << " from cache), " << s.blobs << " blobs, " << s.bytes
                 << " bytes -> " << manifest << "\n";
     }

@@ -33,6 +33,7 @@ struct LoadedVariant {
 struct LoadedPass {
   size_t index = 0;
   std::string name, lightMode;
+  bool hasProgram = false;  // false for fixed-function, UsePass and GrabPass passes
   nlohmann::json renderState;  // as in the manifest; property references resolved per material
   variants::VariantSet keywordSpace;  // variants in manifest order, for selectVariant
   std::vector<LoadedVariant> variants;
@@ -73,6 +74,11 @@ std::optional<LoadedShader> loadEmbeddedShader(const EmbeddedShader& shader, Dia
 std::optional<LoadedShader> compileAndLoad(const std::string& shaderPath, const CompileOptions& options,
                                            DiagnosticList& diagnostics);
 
+// Parses and expands `shaderPath` without compiling: passes and keyword
+// spaces for choosing variants, no blobs (variants name none).
+std::optional<LoadedShader> loadKeywordModel(const std::string& shaderPath, const CompileOptions& options,
+                                             DiagnosticList& diagnostics);
+
 // Where compiled shaders come from, tried in this order by manifest name
 // (NAME.manifest.json for NAME.shader); a shader found in neither is compiled
 // on the fly.
@@ -81,16 +87,19 @@ struct ShaderSources {
   std::optional<std::string> manifestDirectory;
 };
 
-// Shaders by source path, each loaded once.
+// Shaders by source path, each loaded once: from `sources`, or with
+// KeywordModelOnly only parsed and expanded (for planning, not drawing).
 class ShaderCache {
  public:
-  ShaderCache(ShaderSources sources, CompileOptions options)
-      : sources_(std::move(sources)), options_(std::move(options)) {}
+  enum class Load { Compiled, KeywordModelOnly };
+  ShaderCache(ShaderSources sources, CompileOptions options, Load load = Load::Compiled)
+      : sources_(std::move(sources)), options_(std::move(options)), load_(load) {}
   const LoadedShader* get(const std::string& shaderPath, DiagnosticList& diagnostics);
 
  private:
   ShaderSources sources_;
   CompileOptions options_;
+  Load load_;
   std::map<std::string, std::unique_ptr<LoadedShader>> shaders_;
 };
 
