@@ -35,9 +35,12 @@ add_executable(prism_unit_tests
 )
 target_link_libraries(prism_unit_tests PRIVATE prism_cli prism_runtime prism_test_support GTest::gtest_main prism_warnings)
 gtest_discover_tests(prism_unit_tests DISCOVERY_TIMEOUT 60)
-# prism_add_shaders in this tree: the tutorial shader compiled by the build
-# and linked into the unit tests (unit/embedded_build_test.cpp).
-prism_add_shaders(prism_unit_tests EMBED SHADERS "${PROJECT_SOURCE_DIR}/examples/tutorial/My First Lighting Shader.shader")
+# prism_add_shaders in this tree: the tutorial shader, stripped to the
+# variants of a collection, compiled by the build and linked into the unit
+# tests (unit/embedded_build_test.cpp).
+prism_add_shaders(prism_unit_tests EMBED
+  SHADERS "${PROJECT_SOURCE_DIR}/examples/tutorial/My First Lighting Shader.shader"
+  COLLECTION fixtures/cmake/point-and-spot.collection.json)
 
 add_executable(prism_golden_tests golden/golden_test.cpp)
 target_link_libraries(prism_golden_tests PRIVATE prism_test_support GTest::gtest_main)

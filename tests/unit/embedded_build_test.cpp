@@ -1,5 +1,7 @@
-// prism_add_shaders(... EMBED) in Prism's own build: the tutorial shader,
-// compiled by the build and linked into this test program, loads from memory.
+// prism_add_shaders(... EMBED COLLECTION ...) in Prism's own build: the
+// tutorial shader, stripped to the variants of
+// tests/fixtures/cmake/point-and-spot.collection.json, compiled by the build
+// and linked into this test program, loads from memory.
 
 #include <gtest/gtest.h>
 
@@ -9,7 +11,7 @@
 namespace prism::test {
 namespace {
 
-TEST(EmbeddedBuild, TheBuildLinksTheTutorialShaderIntoTheTests) {
+TEST(EmbeddedBuild, TheBuildLinksTheCollectedTutorialVariantsIntoTheTests) {
   const runtime::EmbeddedShaders shaders = prism_unit_tests_shaders();
   ASSERT_EQ(shaders.count, 1u);
   const runtime::EmbeddedShader* tutorial = shaders.find("My First Lighting Shader.manifest.json");
@@ -19,8 +21,11 @@ TEST(EmbeddedBuild, TheBuildLinksTheTutorialShaderIntoTheTests) {
   ASSERT_TRUE(loaded);
   EXPECT_EQ(loaded->name, "Custom/My First Lighting Shader");
   ASSERT_EQ(loaded->passes.size(), 2u);
-  EXPECT_EQ(loaded->passes[0].variants.size(), 2u);
-  EXPECT_EQ(loaded->passes[1].variants.size(), 5u);
+  ASSERT_EQ(loaded->passes[0].variants.size(), 1u);
+  EXPECT_EQ(loaded->passes[0].variants[0].keywords, std::vector<std::string>{});
+  ASSERT_EQ(loaded->passes[1].variants.size(), 2u);
+  EXPECT_EQ(loaded->passes[1].variants[0].keywords, std::vector<std::string>{"POINT"});
+  EXPECT_EQ(loaded->passes[1].variants[1].keywords, std::vector<std::string>{"SPOT"});
   EXPECT_EQ(loaded->blobs.size(), tutorial->blobCount);
 }
 
