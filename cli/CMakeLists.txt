@@ -7,6 +7,7 @@ add_library(prism_cli
   commands/compile_command.cpp
   commands/reflect_command.cpp
   commands/render_command.cpp
+  commands/embed_command.cpp
   commands/collect_command.cpp
   commands/validate_command.cpp
 )
@@ -16,3 +17,4 @@ target_link_libraries(prism_cli PUBLIC prism_compiler prism_runtime prism_valida
 add_executable(prism main.cpp)
 target_compile_definitions(prism PRIVATE PRISM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(prism PRIVATE prism_cli prism_warnings)
+add_executable(Prism::prism ALIAS prism)

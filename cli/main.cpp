@@ -15,6 +15,7 @@ commands:
   compile    compile every variant to SPIR-V with reflection and a manifest
   reflect    show the reflection of a manifest's blobs or of a .spv file
   render     render a scene on Vulkan to a PNG, with frame statistics
+  embed      write compiled shaders as C++ source, to load them from memory
   collect    list the variants scenes draw with, for compile --collection
   validate   render every variant against the CPU reference and compare
 
@@ -44,6 +45,7 @@ int main(int argc, char** argv) {
   if (command == "compile") return runCompileCommand(args);
   if (command == "reflect") return runReflectCommand(args);
   if (command == "render") return runRenderCommand(args);
+  if (command == "embed") return runEmbedCommand(args);
   if (command == "collect") return runCollectCommand(args);
   if (command == "validate") return runValidateCommand(args);
   std::cerr << "prism: unknown command '" << command << "'\n" << kUsage;

@@ -14,6 +14,7 @@ int runVariantsCommand(const std::vector<std::string>& args);
 int runCompileCommand(const std::vector<std::string>& args);
 int runReflectCommand(const std::vector<std::string>& args);
 int runRenderCommand(const std::vector<std::string>& args);
+int runEmbedCommand(const std::vector<std::string>& args);
 int runCollectCommand(const std::vector<std::string>& args);
 int runValidateCommand(const std::vector<std::string>& args);
 

@@ -10,8 +10,10 @@
 #include "../command_line.h"
 #include "../diagnostics_output.h"
 #include "commands.h"
+#include "prism/compiler/atomic_file.h"
 #include "prism/compiler/compile_cache.h"
 #include "prism/compiler/compile_pipeline.h"
+#include "prism/compiler/depfile.h"
 #include "prism/compiler/parallel.h"
 
 namespace prism::cli {
@@ -38,6 +40,8 @@ options:
   --collection FILE            compile only the variants this collection (prism collect) names;
                                the others are stripped (repeatable: the union)
   --always-include FILE        a collection whose variants are kept as well (repeatable)
+  --depfile FILE               write a Make-format dependency file: the manifest depends on
+                               every file the build read (one input file only)
   --json                       print statistics as JSON
   --diagnostics-format FORMAT  text (default) or json, for messages on stderr
   -h, --help                   show this help
@@ -76,7 +80,8 @@ int runCompileCommand(const std::vector<std::string>& args) {
       args,
       {{"o", true}, {"output", true}, {"I", true, true}, {"j", true}, {"jobs", true}, {"O", true, false, true},
        {"optimize", true}, {"strip-debug"}, {"color-space", true}, {"emit", true}, {"cache", true}, {"no-cache"},
-       {"max-variants", true}, {"collection", true, true}, {"always-include", true, true}, {"json"}, {"diagnostics-format", true}, {"help"}, {"h"}},
+       {"max-variants", true}, {"collection", true, true}, {"always-include", true, true}, {"depfile", true},
+       {"json"}, {"diagnostics-format", true}, {"help"}, {"h"}},
       error);
   if (!parsed) return usageError(error);
   if (parsed->has("help") || parsed->has("h")) {
@@ -86,6 +91,8 @@ int runCompileCommand(const std::vector<std::string>& args) {
   if (parsed->positional.empty()) return usageError("no input files");
   const auto output = parsed->value("o") ? parsed->value("o") : parsed->value("output");
   if (!output) return usageError("no output folder: give -o DIR");
+  const auto depfile = parsed->value("depfile");
+  if (depfile && parsed->positional.size() != 1) return usageError("--depfile takes one input file");
 
   CompileOptions options;
   options.includes.includeDirs = parsed->values("I");
@@ -152,6 +159,10 @@ int runCompileCommand(const std::vector<std::string>& args) {
   for (const std::string& path : parsed->positional) {
     DiagnosticList diagnostics;
     auto built = buildShader(path, options, *output, diagnostics);
+    const std::string manifest = *output + "/" + manifestFileName(path);
+    std::string why;
+    if (built && depfile && !writeFileAtomically(*depfile, makeDepfile(manifest, built->dependencies), why))
+      diagnostics.error({*depfile, 0, 0}, why);
     diagnostics.sortByLocation();
     writeDiagnostics(std::cerr, diagnostics, format);
     if (!built || diagnostics.hasErrors()) {
@@ -160,7 +171,7 @@ int runCompileCommand(const std::vector<std::string>& args) {
     }
     const CompileStats& s = built->stats;
     stats.push_back({{"file", path},
-                     {"manifest", *output + "/" + manifestFileName(path)},
+                     {"manifest", manifest},
                      {"upToDate", built->upToDate},
                      {"variants", s.variants},
                      {"strippedVariants", s.strippedVariants},
@@ -174,13 +185,13 @@ int runCompileCommand(const std::vector<std::string>& args) {
                      {"seconds", s.seconds},
                      {"compileSeconds", s.compileSeconds}});
     if (!json && built->upToDate) {
-      std::cout << path << ": up to date -> " << *output << "/" << manifestFileName(path) << "\n";
+      std::cout << path << ": up to date -> " << manifest << "\n";
     } else if (!json) {
       std::cout << path << ": " << s.variants << " variants";
       if (options.keepOnly) std::cout << " (" << s.strippedVariants << " stripped)";
       std::cout << ", " << s.uniqueStagePrograms << " unique stage programs ("
                 << s.compiled << " compiled, " << s.cacheHits << " from cache), " << s.blobs << " blobs, " << s.bytes
-                << " bytes -> " << *output << "/" << manifestFileName(path) << "\n";
+                << " bytes -> " << manifest << "\n";
     }
   }
   if (json) std::cout << (parsed->positional.size() == 1 && !stats.empty() ? stats[0] : stats).dump(2) << '\n';

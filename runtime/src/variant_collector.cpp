@@ -8,7 +8,7 @@ namespace prism::runtime {
 std::optional<VariantCollection> collectSceneVariants(const std::vector<scene::Scene>& scenes,
                                                       const CompileOptions& options, DiagnosticList& diagnostics) {
   VariantCollection out;
-  ShaderCache shaders(std::nullopt, options, ShaderCache::Load::KeywordModelOnly);
+  ShaderCache shaders({}, options, ShaderCache::Load::KeywordModelOnly);
   bool ok = true;
   for (const scene::Scene& scene : scenes) {
     out.scenes.push_back(scene.file);

@@ -207,7 +207,7 @@ TEST(StrippingProperty, NeverRemovesAVariantARandomSceneSelects) {
     // every fifth is also rendered on Vulkan.
     auto meshes = runtime::loadSceneMeshes(*scene, d);
     ASSERT_TRUE(meshes);
-    runtime::ShaderCache stripped(std::nullopt, render.compile);
+    runtime::ShaderCache stripped({}, render.compile);  // no embedded shaders, no manifest folder
     auto plan = runtime::planFrame(*scene, meshes->infos, stripped, render.plan, d);
     ASSERT_TRUE(plan) << messages(d);
     for (const CollectedShader& entry : collection->shaders) {
