@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "run_command.h"
@@ -288,6 +289,69 @@ TEST(CliRender, PointCookieFromSixFacesEqualsTheCross) {
   EXPECT_EQ(readFileOrEmpty(a), readFileOrEmpty(b));
   std::filesystem::remove(a);
   std::filesystem::remove(b);
+}
+
+}  // namespace
+}  // namespace prism::test
+
+namespace prism::test {
+namespace {
+
+const std::string kTutorialShader = "examples/tutorial/My First Lighting Shader.shader";
+
+TEST(CliCollect, UsageAndBadScenes) {
+  auto r = runPrism({"collect"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.err.substr(0, r.err.find('\n')), "prism collect: no scene files");
+  r = runPrism({"collect", "examples/scenes/spotlight.scene.json"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.err.substr(0, r.err.find('\n')), "prism collect: no output file: give -o COLLECTION.json");
+  r = runPrism({"collect", "--help"});
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_EQ(r.out.find("usage: prism collect"), 0u);
+  const std::string out = std::filesystem::temp_directory_path() / "prism-cli-bad.collection.json";
+  std::filesystem::remove(out);
+  r = runPrism({"collect", "tests/fixtures/render/bad.scene.json", "-o", out});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("tests/fixtures/render/bad.scene.json: error: /image/height: expected a whole number"),
+            std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(CliCompile, ACollectionStripsAndABadOneIsAnError) {
+  const std::string dir = std::filesystem::temp_directory_path() / "prism-cli-stripped";
+  std::filesystem::remove_all(dir);
+  auto r = runPrism({"compile", kTutorialShader, "-o", dir, "--no-cache", "--collection",
+                     "tests/fixtures/collections/bad.collection.json"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(r.err, "tests/fixtures/collections/bad.collection.json: error: /shaders/0/variants/0/keywords: expected an "
+                   "array of strings\n");
+  EXPECT_FALSE(std::filesystem::exists(dir));
+
+  const std::string collection = std::filesystem::temp_directory_path() / "prism-cli-spot.collection.json";
+  ASSERT_EQ(runPrism({"collect", "examples/scenes/spotlight.scene.json", "-o", collection}).exitCode, 0);
+  r = runPrism({"compile", kTutorialShader, "-o", dir, "--no-cache", "--collection", collection, "--json"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto stats = nlohmann::json::parse(r.out);
+  EXPECT_EQ(stats["variants"], 2);
+  EXPECT_EQ(stats["strippedVariants"], 5);
+  std::ifstream in(dir + "/My First Lighting Shader.manifest.json");
+  const auto manifest = nlohmann::json::parse(in);
+  EXPECT_EQ(manifest["passes"][0]["strippedVariants"], 1);
+  EXPECT_EQ(manifest["passes"][1]["strippedVariants"], 4);
+  EXPECT_EQ(manifest["passes"][1]["variants"].size(), 1u);
+  EXPECT_EQ(manifest["passes"][1]["variants"][0]["keywords"], nlohmann::json::array({"SPOT"}));
+  // The stripped manifest draws the spotlight scene strictly, and refuses the point light scene.
+  const std::string png = std::filesystem::temp_directory_path() / "prism-cli-stripped.png";
+  r = runPrism({"render", "examples/scenes/spotlight.scene.json", "--manifest", dir, "-o", png});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  r = runPrism({"render", "examples/scenes/point-light.scene.json", "--manifest", dir, "-o", png});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(r.err, "examples/scenes/point-light.scene.json: error: shader 'Custom/My First Lighting Shader', pass 1 "
+                   "(ForwardAdd): no variant for POINT (--allow-fallback would draw SPOT)\n");
+  std::filesystem::remove_all(dir);
+  std::filesystem::remove(png);
+  std::filesystem::remove(collection);
 }
 
 }  // namespace
