@@ -27,12 +27,20 @@ std::vector<std::string> keywordLines(const VariantSet& set) {
   return lines;
 }
 
-// "N keyword variants used in scene:" and one line per variant, in order of first use.
-std::string usedInScene(const CollectedShader* use, size_t passIndex) {
-  std::vector<std::string> lines;
+// The keyword sets the scenes draw this pass with, in order of first use.
+std::vector<std::vector<std::string>> usedVariants(const CollectedShader* use, size_t passIndex) {
+  std::vector<std::vector<std::string>> out;
   if (use)
     for (const CollectedVariant& v : use->variants)
-      if (v.pass == passIndex) lines.push_back(variants::describeKeywordNames(v.keywords));
+      if (v.pass == passIndex) out.push_back(v.keywords);
+  return out;
+}
+
+// "N keyword variants used in scene:" and one line per variant.
+std::string usedInScene(const CollectedShader* use, size_t passIndex) {
+  std::vector<std::string> lines;
+  for (const std::vector<std::string>& keywords : usedVariants(use, passIndex))
+    lines.push_back(variants::describeKeywordNames(keywords));
   const size_t n = lines.size();
   std::string out = std::to_string(n) + (n == 1 ? " keyword variant used in scene:\n" : " keyword variants used in scene:\n");
   for (const std::string& line : lines) out += line + "\n";
@@ -48,7 +56,7 @@ const char* passKindName(shaderlab::PassKind kind) {
   return "normal";
 }
 
-ordered_json passJson(const PassVariants& entry, size_t variantListLimit) {
+ordered_json passJson(const ShaderReport& report, const PassVariants& entry, size_t variantListLimit) {
   const shaderlab::Pass& pass = *entry.pass;
   const VariantSet& set = entry.variants;
   ordered_json j;
@@ -84,6 +92,7 @@ ordered_json passJson(const PassVariants& entry, size_t variantListLimit) {
   for (size_t i = 0; i < set.variants.size() && i < variantListLimit; ++i) list.push_back(set.variants[i].names(set.space));
   j["variants"] = list;
   j["variantsTruncated"] = set.variants.size() > variantListLimit;
+  if (report.scenesGiven) j["usedInScene"] = usedVariants(report.sceneUse, entry.index);
   j["renderState"] = shaderlab::renderStateJson(pass.state);
   j["tags"] = shaderlab::tagsJson(pass.tags);
   return j;
@@ -149,7 +158,7 @@ ordered_json variantsJson(const ShaderReport& report, size_t variantListLimit) {
     j["customEditor"] = shader.customEditor;
   }
   ordered_json passes = ordered_json::array();
-  for (const PassVariants& entry : report.passes) passes.push_back(passJson(entry, variantListLimit));
+  for (const PassVariants& entry : report.passes) passes.push_back(passJson(report, entry, variantListLimit));
   j["passes"] = passes;
   j["diagnostics"] = diagnosticsJson(report.diagnostics);
   return j;

@@ -57,6 +57,13 @@ TEST(VariantsWithScene, DirectionalAndPoint) {
   expectGolden(r.out, "tests/golden/collections/directional-and-point.expected.txt");
 }
 
+TEST(VariantsWithScene, DirectionalAndPointAsJson) {
+  const auto r = prism::test::runPrism({"variants", "--json", "tests/fixtures/render/directional-and-point-only.shader",
+                                        "--scene", "tests/fixtures/collections/directional-and-point.scene.json"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  expectGolden(r.out, "tests/golden/collections/directional-and-point.expected.json");
+}
+
 // The tutorial's five additive variants, in the seed's order of use.
 TEST(VariantsWithScene, TutorialFiveLightKinds) {
   const auto r = prism::test::runPrism(
