@@ -35,8 +35,11 @@
 // distance to the light divided by range^2 (unity_WorldToLight makes the
 // range one unit). Sampled at (t, t); only the first coordinate matters.
 // ---------------------------------------------------------------------------
+// t is clamped to 1 (where the table is 0 anyway): a tiny range or a far
+// point makes t overflow to +inf, and Vulkan leaves sampling at an infinite
+// coordinate undefined.
 #define PRISM_SAMPLE_FALLOFF(falloffTex, t) \
-	tex2D(falloffTex, unityShadowCoord2((t), (t))).UNITY_ATTEN_CHANNEL
+	tex2D(falloffTex, unityShadowCoord2(min((t), 1.0), min((t), 1.0))).UNITY_ATTEN_CHANNEL
 
 #if defined(POINT)
 

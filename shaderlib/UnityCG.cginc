@@ -72,16 +72,27 @@ float4 UnityObjectToClipPos (float4 pos) {
 	return UnityObjectToClipPos(pos.xyz);
 }
 
+// Unit vector along v for any finite length: divided by its largest
+// component first, so the squared length (between 1 and 3) can neither
+// underflow (an object scaled by 1e20 makes its world normals 1e-20 long,
+// whose square is a float denormal) nor overflow (scaled by 1e-20). Exactly
+// 0 for a zero vector, where plain normalize is undefined.
+float3 PrismNormalizeAnyLength (float3 v) {
+	float largest = max(max(abs(v.x), abs(v.y)), abs(v.z));
+	float3 scaled = largest > 0.0 ? v / largest : float3(0.0, 0.0, 0.0);
+	return scaled * rsqrt(max(dot(scaled, scaled), 1.0));
+}
+
 // Object-space direction to a unit world-space direction.
 float3 UnityObjectToWorldDir (float3 dir) {
-	return normalize(mul((float3x3)unity_ObjectToWorld, dir));
+	return PrismNormalizeAnyLength(mul((float3x3)unity_ObjectToWorld, dir));
 }
 
 // Normals transform with the inverse transpose of the object-to-world
 // matrix: multiplying the row vector n by the inverse does exactly that.
 // The result is unit length, so non-uniform scale is handled.
 float3 UnityObjectToWorldNormal (float3 norm) {
-	return normalize(mul(norm, (float3x3)unity_WorldToObject));
+	return PrismNormalizeAnyLength(mul(norm, (float3x3)unity_WorldToObject));
 }
 
 // Tiling (xy) and offset (zw) of a texture property 'name', held in name_ST.

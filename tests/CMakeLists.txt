@@ -54,3 +54,10 @@ add_executable(prism_validation_tests validation/validation_test.cpp)
 target_link_libraries(prism_validation_tests PRIVATE prism_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
 gtest_discover_tests(prism_validation_tests TEST_PREFIX "validation." DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST
   PROPERTIES LABELS validation)
+
+# Numerical stability at the extremes: the tutorial shader over a sweep of
+# distances, intensities, ranges, spot angles and degenerate geometry.
+add_executable(prism_stability_tests stability/stability_test.cpp)
+target_link_libraries(prism_stability_tests PRIVATE prism_runtime prism_reference prism_test_support GTest::gtest_main prism_warnings)
+gtest_discover_tests(prism_stability_tests TEST_PREFIX "stability." DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS stability)

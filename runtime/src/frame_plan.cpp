@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include "prism/runtime/image.h"
@@ -137,9 +138,16 @@ Mat4 rigidWorldToLight(const scene::Light& light) {
   return math::inverse(math::trs(light.position, light.rotation, {1, 1, 1}));
 }
 
+// Uniforms are floats: a value beyond float's range would arrive as Inf (and a
+// range of 0 would make 1/range infinite and 0·1/range NaN in the matrix).
+double finiteInFloat(double value) {
+  const double largest = std::numeric_limits<float>::max();
+  return std::isnan(value) ? 0 : std::clamp(value, -largest, largest);
+}
+
 Mat4 worldToLight(const scene::Light& light) {
   const Mat4 l = rigidWorldToLight(light);
-  const double r = 1 / light.range;
+  const double r = finiteInFloat(1 / std::max(light.range, std::numeric_limits<double>::min()));
   switch (light.type) {
     case scene::LightType::Point: return math::scaling({r, r, r}) * l;
     case scene::LightType::Spot: {
@@ -147,7 +155,7 @@ Mat4 worldToLight(const scene::Light& light) {
       p.at(0, 0) = r;
       p.at(1, 1) = r;
       p.at(2, 2) = r;
-      p.at(3, 2) = 2 * std::tan(light.spotAngle * math::kPi / 360) * r;
+      p.at(3, 2) = finiteInFloat(2 * std::tan(light.spotAngle * math::kPi / 360) * r);
       return p * l;
     }
     case scene::LightType::Directional: {
@@ -200,7 +208,7 @@ void setVertexLights(const scene::Scene& s, const std::vector<lighting::Weighted
     x[i] = light.position.x;
     y[i] = light.position.y;
     z[i] = light.position.z;
-    atten[i] = 25 / (light.range * light.range);
+    atten[i] = finiteInFloat(25 / (light.range * light.range));
     const Vec3 c = lightColor(s, light, vertex[i].weight);
     colors[i * 4] = c.x, colors[i * 4 + 1] = c.y, colors[i * 4 + 2] = c.z, colors[i * 4 + 3] = 1;
   }
