@@ -3,6 +3,7 @@
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
 
+#include <algorithm>
 #include <climits>
 #include <cmath>
 #include <cstring>
@@ -391,6 +392,30 @@ Vec4 sampleBilinear(const Image& image, double u, double v, bool repeat) {
   const int i0 = wrapIndex(fx, w, repeat), i1 = wrapIndex(fx + 1, w, repeat);
   const int j0 = wrapIndex(fy, h, repeat), j1 = wrapIndex(fy + 1, h, repeat);
   return blend(image.at(i0, j0), image.at(i1, j0), image.at(i0, j1), image.at(i1, j1), a, b);
+}
+
+namespace {
+
+// Nearest half-precision value (ties to even), as a float.
+float roundToHalf(float value) {
+  if (!std::isfinite(value) || value == 0) return value;
+  int exponent = 0;
+  std::frexp(value, &exponent);  // value = m·2^exponent, 0.5 ≤ |m| < 1
+  // 11 significant bits for normal halves; the spacing stays 2^-24 below 2^-14.
+  const int spacingExponent = std::max(exponent - 11, -24);
+  const float spacing = std::ldexp(1.0f, spacingExponent);
+  const float rounded = std::nearbyint(value / spacing) * spacing;
+  return std::abs(rounded) > 65504.0f ? std::copysign(INFINITY, value) : rounded;
+}
+
+}  // namespace
+
+Image withPrecision(Image image, TexelPrecision precision) {
+  for (float& v : image.pixels) {
+    if (precision == TexelPrecision::Float16) v = roundToHalf(v);
+    if (precision == TexelPrecision::Unorm8) v = std::round(std::clamp(v, 0.0f, 1.0f) * 255.0f) / 255.0f;
+  }
+  return image;
 }
 
 }  // namespace prism

@@ -7,7 +7,6 @@
 namespace prism::lighting {
 namespace {
 
-constexpr size_t kVertexLights = 4;
 // A light this many times more important than the next one takes its role
 // fully; closer than that, the two modes share it.
 constexpr double kFadeBand = 0.5;
@@ -48,6 +47,7 @@ const char* lightKeyword(const scene::Light& light) {
 }
 
 ObjectLighting assignLights(const scene::Scene& scene, math::Vec3 center, math::Vec3 extents) {
+  const size_t vertexSlots = static_cast<size_t>(std::clamp(scene.vertexLightCount, 0, 4));
   struct Candidate {
     size_t index;
     double importance;
@@ -96,7 +96,7 @@ ObjectLighting assignLights(const scene::Scene& scene, math::Vec3 center, math::
   // light split between two modes appears in both with complementary weights.
   auto demote = [&](size_t index, double weight) {
     const scene::Light& l = scene.lights[index];
-    if (l.type == scene::LightType::Point && result.vertex.size() < kVertexLights)
+    if (l.type == scene::LightType::Point && result.vertex.size() < vertexSlots)
       result.vertex.push_back({index, weight});
     else
       result.sphericalHarmonics.push_back({index, weight});
@@ -111,9 +111,9 @@ ObjectLighting assignLights(const scene::Scene& scene, math::Vec3 center, math::
     }
   }
   for (size_t i = 0; i < rest.size(); ++i) {
-    const bool becomesVertex = light(rest[i]).type == scene::LightType::Point && result.vertex.size() < kVertexLights;
+    const bool becomesVertex = light(rest[i]).type == scene::LightType::Point && result.vertex.size() < vertexSlots;
     demote(rest[i].index, 1);
-    if (!becomesVertex || result.vertex.size() != kVertexLights) continue;
+    if (!becomesVertex || result.vertex.size() != vertexSlots) continue;
     // The last vertex light shares itself with the SH, against the next point light.
     auto next = std::find_if(rest.begin() + static_cast<long>(i) + 1, rest.end(),
                              [&](const Candidate& c) { return light(c).type == scene::LightType::Point; });

@@ -158,8 +158,9 @@ struct VariantPipeline {
 class Frame {
  public:
   Frame(vk::Context& context, const scene::Scene& scene, const FramePlan& plan, const std::vector<Mesh>& meshes,
-        DiagnosticList& diagnostics)
-      : context_(context), scene_(scene), plan_(plan), meshes_(meshes), diagnostics_(diagnostics) {}
+        const RenderOptions& options, DiagnosticList& diagnostics)
+      : context_(context), scene_(scene), plan_(plan), meshes_(meshes), diagnostics_(diagnostics),
+        falloffTableSize_(std::max(options.falloffTableSize, 1)), falloffPrecision_(options.falloffPrecision) {}
 
   void prepare(vk::ColorFormat format);
   Image draw(size_t drawCount);
@@ -178,6 +179,8 @@ class Frame {
   const FramePlan& plan_;
   const std::vector<Mesh>& meshes_;
   DiagnosticList& diagnostics_;
+  int falloffTableSize_;
+  TexelPrecision falloffPrecision_;
   std::unique_ptr<vk::RenderTarget> target_;
   std::map<std::string, VariantPipeline> variants_;
   std::map<std::string, GpuTexture> textures_;
@@ -397,7 +400,9 @@ GpuTexture& Frame::texture(const TextureSource& source) {
       layers.push_back(flipRows(linearScene ? toLinear(*image) : *image));
       break;
     }
-    case TextureSource::Kind::Falloff: layers.push_back(falloffTable()); break;
+    case TextureSource::Kind::Falloff:
+      layers.push_back(withPrecision(falloffTable(falloffTableSize_), falloffPrecision_));
+      break;
     case TextureSource::Kind::DefaultSpotCookie: layers.push_back(defaultSpotCookie()); break;
     case TextureSource::Kind::LightCookie2D: {
       auto image = loadPng(source.name, d);
@@ -713,7 +718,7 @@ std::optional<RenderResult> renderScene(const scene::Scene& scene, const RenderO
   if (!context) return std::nullopt;
   RenderResult result;
   const bool ok = vk::guarded(diagnostics, [&] {
-    Frame frame(*context, scene, *plan, meshes, diagnostics);
+    Frame frame(*context, scene, *plan, meshes, options, diagnostics);
     const vk::ColorFormat format = options.floatTarget ? vk::ColorFormat::Rgba32Float
                                    : scene.colorSpace == scene::ColorSpace::Linear ? vk::ColorFormat::Rgba8Srgb
                                                                                     : vk::ColorFormat::Rgba8Unorm;

@@ -284,8 +284,9 @@ std::optional<Scene> parseScene(const std::string& text, const std::string& path
     if (scene.camera.farPlane <= scene.camera.nearPlane) r.error("/camera/far", "must be greater than /camera/near");
   }
   if (root.contains("quality") && r.isObject(root["quality"], "/quality")) {
-    r.checkKeys(root["quality"], "/quality", {"pixelLightCount"});
+    r.checkKeys(root["quality"], "/quality", {"pixelLightCount", "vertexLightCount"});
     r.integer(root["quality"], "pixelLightCount", "/quality", scene.pixelLightCount, 0, 64);
+    r.integer(root["quality"], "vertexLightCount", "/quality", scene.vertexLightCount, 0, 4);
   }
   if (root.contains("ambient") && r.isObject(root["ambient"], "/ambient")) {
     const json& a = root["ambient"];

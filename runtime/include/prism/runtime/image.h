@@ -88,6 +88,13 @@ double falloff(double t);
 // R32_SFLOAT texture of T. Sample with linear filter, clamp-to-edge, 1 mip.
 Image falloffTable(int size = 1024);
 
+// Storage precision of a texture's values: every value rounded as that
+// format would store it (Float16: IEEE half, round to nearest even, no
+// denormal flush; Unorm8: round(v·255)/255 of v clamped to [0, 1]). The
+// renderer uploads the result as float, so sampling sees the stored values.
+enum class TexelPrecision { Float32, Float16, Unorm8 };
+Image withPrecision(Image image, TexelPrecision precision);
+
 // The default spot cookie, size×size, a soft disc in alpha (RGB = alpha, the
 // shader reads .a). Texel (i, j) holds g(r) for r = the distance of its centre
 // ((i + 0.5)/size, (j + 0.5)/size) from (0.5, 0.5) in uv:

@@ -25,6 +25,9 @@ struct RenderOptions {
   bool floatTarget = false;  // RGBA32F instead of 8 bits, for numerical checks
   bool frameDebug = false;   // also keep the target after every draw
   int timedFrames = 0;       // draw the frame this many more times and time each (benchmarks)
+  // The falloff table (docs/SHADERLIB.md): texels and their storage precision.
+  int falloffTableSize = 1024;
+  TexelPrecision falloffPrecision = TexelPrecision::Float32;
 };
 
 struct DrawInfo {

@@ -92,6 +92,7 @@ struct Scene {
   int width = 512, height = 512;
   ColorSpace colorSpace = ColorSpace::Gamma;
   int pixelLightCount = 4;
+  int vertexLightCount = 4;  // 0..4 point lights per object as vertex lights; the rest go to the SH
   Camera camera;
   Ambient ambient;
   std::vector<Object> objects;

@@ -1,0 +1,191 @@
+// The speed/accuracy trade (docs/ACCURACY.md): scenes of 1, 2, 4, 8 and 16
+// lights of mixed type over three spheres and a plane, rendered on the Vulkan
+// device in each lighting configuration, timed against the all-pixel
+// configuration of the same scene in the same run, and compared with the
+// reference's ground truth (every light per pixel, exact falloff), edges
+// masked.
+//
+//   build/bin/prism_accuracy_bench [frames] [out.csv] [plot.png]
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "accuracy_plot.h"
+#include "prism/compiler/source_files.h"
+#include "prism/reference/reference_comparison.h"
+#include "prism/runtime/renderer.h"
+
+using namespace prism;
+using math::Vec3;
+
+namespace {
+
+const std::string kTutorial = "examples/tutorial/My First Lighting Shader.shader";
+
+scene::Material material(Vec3 tint, double metallic, double smoothness) {
+  scene::Material m;
+  m.shader = kTutorial;
+  m.numbers["_Tint"] = {tint.x, tint.y, tint.z, 1};
+  m.numbers["_Metallic"] = {metallic};
+  m.numbers["_Smoothness"] = {smoothness};
+  m.textures["_MainTex"] = "white";
+  return m;
+}
+
+// Lights cycle point, spot, point, directional: half of them point lights
+// (which can become vertex lights), every spot with the default cookie.
+scene::Scene sceneWithLights(int lights, int size) {
+  scene::Scene s;
+  s.width = s.height = size;
+  s.camera.position = {0, 2.2, -5.5};
+  s.camera.rotation = {20, 0, 0};
+  s.ambient.color = {0.08, 0.08, 0.1};
+  const auto object = [&](const char* name, const char* primitive, Vec3 at, Vec3 scale, scene::Material m) {
+    scene::Object o;
+    o.name = name;
+    o.mesh.primitive = primitive;
+    o.position = at;
+    o.scale = scale;
+    o.material = std::move(m);
+    s.objects.push_back(o);
+  };
+  object("Floor", "plane", {0, 0, 0}, {0.6, 1, 0.6}, material({0.8, 0.8, 0.8}, 0, 0.3));
+  object("Left", "sphere", {-1.3, 0.6, 0}, {1.2, 1.2, 1.2}, material({0.9, 0.3, 0.2}, 0, 0.6));
+  object("Middle", "sphere", {0, 0.6, 0.8}, {1.2, 1.2, 1.2}, material({0.9, 0.8, 0.5}, 1, 0.7));
+  object("Right", "sphere", {1.3, 0.6, 0}, {1.2, 1.2, 1.2}, material({0.2, 0.5, 0.9}, 0, 0.4));
+  const Vec3 colors[] = {{1, 0.8, 0.6}, {0.6, 0.8, 1}, {1, 1, 1}, {0.8, 1, 0.7}};
+  for (int i = 0; i < lights; ++i) {
+    scene::Light l;
+    l.name = "Light " + std::to_string(i);
+    const double a = 6.2831853 * i / std::max(lights, 1);
+    l.position = {2.2 * std::cos(a), 1.2 + 0.3 * (i % 3), 2.2 * std::sin(a) - 0.3};
+    l.color = colors[i % 4];
+    l.range = 4 + (i % 3);
+    l.intensity = i == 0 ? 1.0 : 0.6;
+    switch (i % 4) {
+      case 0:
+      case 2: l.type = scene::LightType::Point; break;
+      case 1:
+        l.type = scene::LightType::Spot;
+        l.spotAngle = 50;
+        l.rotation = {55, -std::atan2(l.position.x, -l.position.z) * 57.29578, 0};
+        break;
+      case 3:
+        l.type = scene::LightType::Directional;
+        l.rotation = {40.0 + 5 * i, 30.0 * i, 0};
+        l.intensity = 0.35;
+        break;
+    }
+    s.lights.push_back(l);
+  }
+  return s;
+}
+
+struct Configuration {
+  std::string name;
+  int pixelLights = 64;
+  int vertexLights = 4;
+  int falloffSize = 1024;
+  TexelPrecision falloffPrecision = TexelPrecision::Float32;
+};
+
+std::vector<Configuration> configurations() {
+  std::vector<Configuration> out = {{"all pixel"}, {"pixel 4", 4}, {"pixel 1", 1}, {"pixel 0", 0}, {"SH only", 0, 0}};
+  for (int size : {16, 64, 256, 1024})
+    for (auto [precision, label] : {std::pair{TexelPrecision::Unorm8, "8-bit"}, std::pair{TexelPrecision::Float16, "16f"}})
+      out.push_back({"all pixel, falloff " + std::to_string(size) + " " + label, 64, 4, size, precision});
+  return out;
+}
+
+struct Row {
+  int lights = 0;
+  std::string configuration;
+  size_t drawCalls = 0;
+  double frameMs = 0, ratio = 0;
+  reference::ComparisonMetrics error;
+};
+
+std::optional<Row> measure(const scene::Scene& base, const Configuration& c, int frames,
+                           const reference::ReferenceImage& truth) {
+  scene::Scene s = base;
+  s.pixelLightCount = c.pixelLights;
+  s.vertexLightCount = c.vertexLights;
+  runtime::RenderOptions options;
+  options.compile.includes.shaderlibDir = IncludeResolver::defaultShaderlibDir();
+  options.floatTarget = true;
+  options.timedFrames = frames;
+  options.falloffTableSize = c.falloffSize;
+  options.falloffPrecision = c.falloffPrecision;
+  options.device.validation = false;  // timing without the layers
+  DiagnosticList diagnostics;
+  auto result = runtime::renderScene(s, options, diagnostics);
+  if (!result) {
+    for (const Diagnostic& d : diagnostics) std::fprintf(stderr, "%s\n", formatDiagnostic(d).c_str());
+    return std::nullopt;
+  }
+  std::vector<double> t = result->frameSeconds;
+  std::sort(t.begin(), t.end());
+  Row r;
+  r.configuration = c.name;
+  r.drawCalls = result->stats.drawCalls;
+  r.frameMs = t[t.size() / 2] * 1e3;
+  r.error = reference::compareWithReference(result->image, truth, {1, true}).metrics;
+  return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int frames = argc > 1 ? std::max(3, std::atoi(argv[1])) : 15;
+  const std::string csvPath = argc > 2 ? argv[2] : "accuracy.csv";
+  const std::string plotPath = argc > 3 ? argv[3] : "accuracy-plot.png";
+  const int size = 256;
+  std::vector<Row> rows;
+  for (int lights : {1, 2, 4, 8, 16}) {
+    const scene::Scene s = sceneWithLights(lights, size);
+    std::vector<reference::StandardMaterial> materials;
+    for (const scene::Object& o : s.objects) {
+      reference::StandardMaterial m;
+      m.albedo = *defaultTexture("white");
+      const auto& tint = o.material.numbers.at("_Tint");
+      m.tint = {tint[0], tint[1], tint[2]};
+      m.metallic = o.material.numbers.at("_Metallic")[0];
+      m.smoothness = o.material.numbers.at("_Smoothness")[0];
+      materials.push_back(m);
+    }
+    reference::ReferenceOptions truthOptions;
+    truthOptions.lighting = reference::LightingApproximations::groundTruth();
+    DiagnosticList d;
+    const auto truth = reference::renderReference(s, materials, truthOptions, d);
+    if (!truth) return 1;
+    double allPixelMs = 0;
+    for (const Configuration& c : configurations()) {
+      if (lights == 1 && c.name == "all pixel") measure(s, c, frames, *truth);  // warm-up: the first device starts slower
+      auto r = measure(s, c, frames, *truth);
+      if (!r) return 1;
+      r->lights = lights;
+      if (c.name == "all pixel") allPixelMs = r->frameMs;
+      r->ratio = r->frameMs / allPixelMs;
+      rows.push_back(*r);
+      std::fprintf(stderr, "%2d lights  %-32s %3zu draws  %7.2f ms  x%.2f  mean %.4f max %.2f steps\n", lights,
+                   c.name.c_str(), r->drawCalls, r->frameMs, r->ratio, r->error.meanSteps, r->error.maxSteps);
+    }
+  }
+  std::ofstream csv(csvPath);
+  csv << "lights,configuration,draw_calls,frame_ms,time_vs_all_pixel,mean_linear,max_linear,mean_steps,max_steps\n";
+  std::vector<PlotPoint> points;
+  for (const Row& r : rows) {
+    char line[400];
+    std::snprintf(line, sizeof line, "%d,\"%s\",%zu,%.3f,%.3f,%.6f,%.6f,%.4f,%.3f\n", r.lights, r.configuration.c_str(),
+                  r.drawCalls, r.frameMs, r.ratio, r.error.meanLinear, r.error.maxLinear, r.error.meanSteps,
+                  r.error.maxSteps);
+    csv << line;
+    points.push_back({r.configuration, r.lights, r.ratio, r.error.meanSteps});
+  }
+  DiagnosticList d;
+  if (!writeAccuracyPlot(points, plotPath, d)) return 1;
+  return 0;
+}
