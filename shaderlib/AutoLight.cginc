@@ -50,7 +50,7 @@
 		unityShadowCoord3 lightCoord =
 			mul(unity_WorldToLight, unityShadowCoord4(worldPos, 1.0)).xyz;
 		unityShadowCoord t = dot(lightCoord, lightCoord);
-		return PRISM_SAMPLE_FALLOFF(_LightTexture0, t);
+		return (fixed)PRISM_SAMPLE_FALLOFF(_LightTexture0, t);
 	}
 
 #elif defined(POINT_COOKIE)
@@ -63,8 +63,8 @@
 		unityShadowCoord3 lightCoord =
 			mul(unity_WorldToLight, unityShadowCoord4(worldPos, 1.0)).xyz;
 		unityShadowCoord t = dot(lightCoord, lightCoord);
-		fixed cookie = texCUBE(_LightTexture0, lightCoord).w;
-		return PRISM_SAMPLE_FALLOFF(_LightTextureB0, t) * cookie;
+		fixed cookie = (fixed)texCUBE(_LightTexture0, lightCoord).w;
+		return (fixed)PRISM_SAMPLE_FALLOFF(_LightTextureB0, t) * cookie;
 	}
 
 #elif defined(SPOT)
@@ -76,13 +76,13 @@
 	// Cookie mask: perspective divide, then move the centre of the cone to
 	// the middle of the texture.
 	fixed UnitySpotCookie (unityShadowCoord4 lightCoord) {
-		return tex2D(_LightTexture0, lightCoord.xy / lightCoord.w + 0.5).w;
+		return (fixed)tex2D(_LightTexture0, lightCoord.xy / lightCoord.w + 0.5).w;
 	}
 
 	// Distance falloff from the undivided light-space position.
 	fixed UnitySpotAttenuate (unityShadowCoord3 lightCoord) {
 		unityShadowCoord t = dot(lightCoord, lightCoord);
-		return PRISM_SAMPLE_FALLOFF(_LightTextureB0, t);
+		return (fixed)PRISM_SAMPLE_FALLOFF(_LightTextureB0, t);
 	}
 
 	fixed PrismLightAttenuation (float3 worldPos) {
@@ -91,7 +91,7 @@
 		fixed lit = UnitySpotCookie(lightCoord) * UnitySpotAttenuate(lightCoord.xyz);
 		// Only the half-space in front of the light is lit. A select rather
 		// than a product, so a division by w = 0 behind the light cannot leak.
-		return lightCoord.z > 0.0 ? lit : 0.0;
+		return lightCoord.z > 0.0 ? lit : (fixed)0.0;
 	}
 
 #elif defined(DIRECTIONAL_COOKIE)
@@ -102,13 +102,13 @@
 	fixed PrismLightAttenuation (float3 worldPos) {
 		unityShadowCoord2 lightCoord =
 			mul(unity_WorldToLight, unityShadowCoord4(worldPos, 1.0)).xy;
-		return tex2D(_LightTexture0, lightCoord).w;
+		return (fixed)tex2D(_LightTexture0, lightCoord).w;
 	}
 
 #else // DIRECTIONAL, or no light keyword
 
 	fixed PrismLightAttenuation (float3 worldPos) {
-		return 1.0;
+		return (fixed)1.0;
 	}
 
 #endif
@@ -116,6 +116,6 @@
 // Declares 'fixed destName' in the current scope: light attenuation times
 // shadowing for the world-space position worldPos (a float3).
 #define UNITY_LIGHT_ATTENUATION(destName, input, worldPos) \
-	fixed destName = PrismLightAttenuation(worldPos) * SHADOW_ATTENUATION(input);
+	fixed destName = PrismLightAttenuation(worldPos) * (fixed)SHADOW_ATTENUATION(input);
 
 #endif // AUTOLIGHT_INCLUDED

@@ -17,11 +17,13 @@
 
 // Reflectance of a dielectric at normal incidence (4 %), expressed in the
 // active colour space; .a is one minus that reflectance.
-// 0.220916301 is the sRGB encoding of 0.04.
+// 0.220916301 is the sRGB encoding of 0.04. float4 where Unity has half4:
+// glslang's constant folding crashes on a swizzle of a 16-bit constant
+// vector (prism compile --half), and the BRDF that reads it is float anyway.
 #if defined(UNITY_COLORSPACE_GAMMA)
-	#define unity_ColorSpaceDielectricSpec half4(0.220916301, 0.220916301, 0.220916301, 1.0 - 0.220916301)
+	#define unity_ColorSpaceDielectricSpec float4(0.220916301, 0.220916301, 0.220916301, 1.0 - 0.220916301)
 #else
-	#define unity_ColorSpaceDielectricSpec half4(0.04, 0.04, 0.04, 1.0 - 0.04)
+	#define unity_ColorSpaceDielectricSpec float4(0.04, 0.04, 0.04, 1.0 - 0.04)
 #endif
 
 bool IsGammaSpace () {

@@ -33,6 +33,8 @@ options:
   --optimize LEVEL             the same as none, size or performance
   --strip-debug                remove debug names from the SPIR-V (reflection is kept in the manifest)
   --color-space SPACE          gamma (default; defines UNITY_COLORSPACE_GAMMA) or linear
+  --half                       compile half and fixed as 16-bit floats (the device needs shaderFloat16);
+                               by default they are 32-bit, as on desktop GPUs
   --emit LANGS                 also write SPIRV-Cross sources beside each blob: glsl,msl,hlsl
   --cache DIR                  compile cache folder (default $XDG_CACHE_HOME/prism or ~/.cache/prism)
   --no-cache                   compile everything, read and write no cache
@@ -79,7 +81,7 @@ int runCompileCommand(const std::vector<std::string>& args) {
   const auto parsed = parseArguments(
       args,
       {{"o", true}, {"output", true}, {"I", true, true}, {"j", true}, {"jobs", true}, {"O", true, false, true},
-       {"optimize", true}, {"strip-debug"}, {"color-space", true}, {"emit", true}, {"cache", true}, {"no-cache"},
+       {"optimize", true}, {"strip-debug"}, {"color-space", true}, {"half"}, {"emit", true}, {"cache", true}, {"no-cache"},
        {"max-variants", true}, {"collection", true, true}, {"always-include", true, true}, {"depfile", true},
        {"json"}, {"diagnostics-format", true}, {"help"}, {"h"}},
       error);
@@ -108,6 +110,7 @@ int runCompileCommand(const std::vector<std::string>& args) {
     options.optimize = *level;
   }
   options.stripDebugInfo = parsed->has("strip-debug");
+  options.halfPrecision = parsed->has("half");
   if (auto text = parsed->value("color-space")) {
     if (*text != "gamma" && *text != "linear") return usageError("--color-space is gamma or linear, got '" + *text + "'");
     options.colorSpace = *text == "gamma" ? ColorSpace::Gamma : ColorSpace::Linear;

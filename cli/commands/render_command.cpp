@@ -31,6 +31,7 @@ options:
                                in the statistics); without it a missing variant is an error
   --no-batching                turn dynamic batching off
   --float                      render into an RGBA32F target (the PNG is still 8-bit)
+  --half                       compile on the fly with half as 16-bit floats (prism compile --half)
   --frame-debug DIR            one PNG per draw call (the target after it) and draws.json
   --stats                      print frame statistics
   --json                       print the statistics as JSON
@@ -104,7 +105,7 @@ int runRenderCommand(const std::vector<std::string>& args) {
   std::string error;
   const auto parsed = parseArguments(args,
                                      {{"o", true}, {"output", true}, {"manifest", true}, {"I", true, true},
-                                      {"device", true}, {"allow-fallback"}, {"no-batching"}, {"float"},
+                                      {"device", true}, {"allow-fallback"}, {"no-batching"}, {"float"}, {"half"},
                                       {"frame-debug", true}, {"stats"}, {"json"}, {"diagnostics-format", true},
                                       {"help"}, {"h"}},
                                      error);
@@ -129,6 +130,7 @@ int runRenderCommand(const std::vector<std::string>& args) {
   options.plan.allowFallback = parsed->has("allow-fallback");
   options.plan.dynamicBatching = !parsed->has("no-batching");
   options.floatTarget = parsed->has("float");
+  options.compile.halfPrecision = parsed->has("half");
   const auto frameDebug = parsed->value("frame-debug");
   options.frameDebug = frameDebug.has_value();
 

@@ -130,6 +130,7 @@ std::string cacheKey(const StageJob& job, const std::string& entry, const Compil
   Sha256 h;
   h.field("prism " PRISM_VERSION).field(glslangVersion()).field(spirvToolsVersion());
   h.field(optimizationLevelName(options.optimize)).field(options.stripDebugInfo ? "strip" : "keep");
+  if (options.halfPrecision) h.field("half");
   h.field(stageName(job.stage)).field(entry).field(*job.preprocessed);
   return h.finishHex();
 }
@@ -138,7 +139,7 @@ std::optional<CompileCache::Entry> compileProgram(const std::string& preprocesse
                                                   const std::string& entry, const SourceLocation& at,
                                                   const CompileOptions& options, SourceFileCache& files,
                                                   DiagnosticList& diagnostics) {
-  auto spirv = compileStage(preprocessed, stage, entry, at.file, files, diagnostics);
+  auto spirv = compileStage(preprocessed, stage, entry, at.file, files, diagnostics, options.halfPrecision);
   if (!spirv || diagnostics.hasErrors()) return std::nullopt;
   auto optimized = optimizeSpirv(*spirv, options.optimize, at, diagnostics);
   if (!optimized) return std::nullopt;
@@ -219,6 +220,7 @@ std::string buildOptionsKey(const std::string& path, const CompileOptions& optio
   h.field(path).field(fs::absolute(outputDirectory).lexically_normal().string());
   h.field(optimizationLevelName(options.optimize)).field(options.stripDebugInfo ? "strip" : "keep");
   h.field(options.colorSpace == ColorSpace::Gamma ? "gamma" : "linear");
+  if (options.halfPrecision) h.field("half");
   for (const std::string& language : options.emit) h.field("emit " + language);
   for (const std::string& dir : options.includes.includeDirs) h.field("-I " + dir);
   h.field(options.includes.shaderlibDir).field(std::to_string(options.expansion.maxVariants));
@@ -285,7 +287,7 @@ void describeManifest(const std::string& path, const CompileOptions& options, Co
   manifest.source = path;
   manifest.ast = out.ast.get();
   manifest.options = {optimizationLevelName(options.optimize), options.stripDebugInfo,
-                      options.colorSpace == ColorSpace::Gamma ? "gamma" : "linear"};
+                      options.colorSpace == ColorSpace::Gamma ? "gamma" : "linear", options.halfPrecision};
 }
 
 }  // namespace

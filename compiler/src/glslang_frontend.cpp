@@ -194,7 +194,10 @@ std::optional<std::string> preprocessStage(const StageSource& source, const Incl
 
 std::optional<std::vector<uint32_t>> compileStage(const std::string& preprocessed, ShaderStage stage,
                                                   const std::string& entryPoint, const std::string& fileName,
-                                                  SourceFileCache& files, DiagnosticList& diagnostics) {
+                                                  SourceFileCache& files, DiagnosticList& diagnostics,
+                                                  bool halfPrecision) {
+  const EShMessages glslangMessages =
+      halfPrecision ? static_cast<EShMessages>(kMessages | EShMsgHlslEnable16BitTypes) : kMessages;
   ensureGlslangInitialized();
   glslang::TShader shader(language(stage));
   const char* strings[] = {preprocessed.c_str()};
@@ -206,7 +209,7 @@ std::optional<std::vector<uint32_t>> compileStage(const std::string& preprocesse
   shader.setResourceSetBinding({stage == ShaderStage::Vertex ? "0" : "1"});
   glslang::TShader::ForbidIncluder noIncludes;  // already preprocessed
   const int errorsBefore = diagnostics.errorCount();
-  if (!shader.parse(GetDefaultResources(), 100, false, kMessages, noIncludes)) {
+  if (!shader.parse(GetDefaultResources(), 100, false, glslangMessages, noIncludes)) {
     translateLog(shader.getInfoLog(), fileName, files, nullptr, diagnostics);
     if (diagnostics.errorCount() == errorsBefore) diagnostics.error({fileName, 0, 0}, "HLSL compilation failed");
     return std::nullopt;
@@ -214,7 +217,7 @@ std::optional<std::vector<uint32_t>> compileStage(const std::string& preprocesse
   translateLog(shader.getInfoLog(), fileName, files, nullptr, diagnostics);
   glslang::TProgram program;
   program.addShader(&shader);
-  if (!program.link(kMessages) || !program.mapIO()) {
+  if (!program.link(glslangMessages) || !program.mapIO()) {
     translateLog(program.getInfoLog(), fileName, files, nullptr, diagnostics);
     if (diagnostics.errorCount() == errorsBefore)
       diagnostics.error({fileName, 0, 0}, "linking failed: " + std::string(program.getInfoLog()));

@@ -120,6 +120,7 @@ ordered_json manifestJson(const Manifest& manifest) {
   j["options"] = {{"optimize", manifest.options.optimize},
                   {"stripDebugInfo", manifest.options.stripDebugInfo},
                   {"colorSpace", manifest.options.colorSpace}};
+  if (manifest.options.halfPrecision) j["options"]["halfPrecision"] = true;
   ordered_json properties = ordered_json::array();
   if (manifest.ast)
     for (const shaderlab::Property& p : manifest.ast->properties) properties.push_back(shaderlab::propertyJson(p));

@@ -53,28 +53,28 @@ UnityLight CreateLight (Interpolators i) {
 	UnityLight light;
 
 	#if defined(POINT) || defined(POINT_COOKIE) || defined(SPOT)
-		light.dir = normalize(_WorldSpaceLightPos0.xyz - i.worldPos);
+		light.dir = (half3)normalize(_WorldSpaceLightPos0.xyz - i.worldPos);
 	#else
-		light.dir = _WorldSpaceLightPos0.xyz;
+		light.dir = (half3)_WorldSpaceLightPos0.xyz;
 	#endif
 
 	UNITY_LIGHT_ATTENUATION(attenuation, 0, i.worldPos);
-	light.color = _LightColor0.rgb * attenuation;
-	light.ndotl = DotClamped(i.normal, light.dir);
+	light.color = (half3)(_LightColor0.rgb * attenuation);
+	light.ndotl = (half)DotClamped(i.normal, light.dir);
 	return light;
 }
 
 UnityIndirect CreateIndirectLight (Interpolators i) {
 	UnityIndirect indirectLight;
-	indirectLight.diffuse = 0;
-	indirectLight.specular = 0;
+	indirectLight.diffuse = (half3)0.0;
+	indirectLight.specular = (half3)0.0;
 
 	#if defined(VERTEXLIGHT_ON)
-		indirectLight.diffuse = i.vertexLightColor;
+		indirectLight.diffuse = (half3)i.vertexLightColor;
 	#endif
 
 	#if defined(FORWARD_BASE_PASS)
-		indirectLight.diffuse += max(0, ShadeSH9(float4(i.normal, 1)));
+		indirectLight.diffuse += (half3)max(0, ShadeSH9(float4(i.normal, 1)));
 	#endif
 
 	return indirectLight;

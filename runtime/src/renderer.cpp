@@ -716,6 +716,12 @@ std::optional<RenderResult> renderScene(const scene::Scene& scene, const RenderO
 
   auto context = vk::Context::create(options.device, diagnostics);
   if (!context) return std::nullopt;
+  for (const PlannedDraw& draw : plan->draws)
+    if (draw.loaded->halfPrecision && !context->float16Shaders()) {
+      diagnostics.error({scene.file, 0, 0}, "shader '" + draw.loaded->name + "' was compiled with --half but device '" +
+                                                context->deviceName() + "' has no shaderFloat16");
+      return std::nullopt;
+    }
   RenderResult result;
   const bool ok = vk::guarded(diagnostics, [&] {
     Frame frame(*context, scene, *plan, meshes, options, diagnostics);

@@ -58,6 +58,7 @@ std::optional<LoadedShader> fromJson(const json& manifest, const std::string& wh
     shader.name = manifest.at("shader").get<std::string>();
     shader.source = manifest.at("source").get<std::string>();
     shader.colorSpace = manifest.at("options").at("colorSpace").get<std::string>();
+    shader.halfPrecision = manifest.at("options").value("halfPrecision", false);
     shader.properties = manifest.at("properties");
     for (const json& p : manifest.at("passes")) {
       LoadedPass pass;

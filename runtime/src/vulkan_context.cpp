@@ -286,8 +286,22 @@ void Context::init(const ContextOptions& options) {
   queueInfo.queueFamilyIndex = queueFamily_;
   queueInfo.queueCount = 1;
   queueInfo.pQueuePriorities = &priority;
+  // 16-bit float arithmetic, core since Vulkan 1.2, for shaders compiled with --half.
+  VkPhysicalDeviceShaderFloat16Int8Features float16{};
+  float16.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_FLOAT16_INT8_FEATURES;
+  if (apiVersion_ >= VK_API_VERSION_1_2) {
+    VkPhysicalDeviceFeatures2 features{};
+    features.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2;
+    features.pNext = &float16;
+    vkGetPhysicalDeviceFeatures2(physicalDevice_, &features);
+  }
+  float16Shaders_ = float16.shaderFloat16 == VK_TRUE;
+  VkPhysicalDeviceShaderFloat16Int8Features enabled{};
+  enabled.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_FLOAT16_INT8_FEATURES;
+  enabled.shaderFloat16 = VK_TRUE;
   VkDeviceCreateInfo deviceInfo{};
   deviceInfo.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO;
+  if (float16Shaders_) deviceInfo.pNext = &enabled;
   deviceInfo.queueCreateInfoCount = 1;
   deviceInfo.pQueueCreateInfos = &queueInfo;
   VK_CHECK(vkCreateDevice(physicalDevice_, &deviceInfo, nullptr, &device_));

@@ -37,6 +37,7 @@ struct CompileOptions {
   OptimizationLevel optimize = OptimizationLevel::Performance;
   bool stripDebugInfo = false;
   ColorSpace colorSpace = ColorSpace::Gamma;  // gamma defines UNITY_COLORSPACE_GAMMA
+  bool halfPrecision = false;                 // `half` as 16-bit floats (compileStage)
   std::vector<std::string> emit;              // any of "glsl", "msl", "hlsl"
   unsigned jobs = 0;                          // 0: one per core
   std::optional<std::string> cacheDirectory;  // nullopt: no cache

@@ -31,10 +31,14 @@ std::optional<std::string> preprocessStage(const StageSource& source, const Incl
                                            SourceFileCache& files, DiagnosticList& diagnostics);
 
 // Compiles preprocessed text to SPIR-V. HLSL semantics are kept as
-// UserSemantic decorations for reflection; strip them before use.
+// UserSemantic decorations for reflection; strip them before use. With
+// `halfPrecision`, `half` (and `fixed`) are 16-bit floats (glslang's 16-bit
+// types: the SPIR-V needs the Float16 capability); otherwise 32-bit, as on
+// desktop GPUs in Unity.
 std::optional<std::vector<uint32_t>> compileStage(const std::string& preprocessed, ShaderStage stage,
                                                   const std::string& entryPoint, const std::string& fileName,
-                                                  SourceFileCache& files, DiagnosticList& diagnostics);
+                                                  SourceFileCache& files, DiagnosticList& diagnostics,
+                                                  bool halfPrecision = false);
 
 // e.g. "glslang 12.0.0", part of every cache key.
 std::string glslangVersion();

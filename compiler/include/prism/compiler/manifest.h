@@ -45,6 +45,7 @@ struct ManifestOptions {
   std::string optimize;
   bool stripDebugInfo = false;
   std::string colorSpace;
+  bool halfPrecision = false;  // written only when set
 };
 
 struct Manifest {

@@ -48,6 +48,7 @@ struct LoadedShader {
   std::string name;
   std::string source;      // the .shader file
   std::string colorSpace;  // what the variants were compiled for
+  bool halfPrecision = false;  // compiled with 16-bit half: needs shaderFloat16
   nlohmann::json properties;
   std::vector<LoadedPass> passes;
   std::map<std::string, LoadedBlob> blobs;

@@ -96,6 +96,8 @@ class Context {
   std::string deviceName() const { return properties_.deviceName; }
   // The API version the device is used at: min(instance, device), at least 1.1.
   uint32_t apiVersion() const { return apiVersion_; }
+  // shaderFloat16 is enabled when the device has it (for `prism compile --half` shaders).
+  bool float16Shaders() const { return float16Shaders_; }
   bool validationEnabled() const { return validationLog_ != nullptr; }
 
   // Index of a memory type allowed by typeBits that has all of flags; throws
@@ -125,6 +127,7 @@ class Context {
   VkPhysicalDeviceProperties properties_{};
   VkPhysicalDeviceMemoryProperties memoryProperties_{};
   uint32_t apiVersion_ = VK_API_VERSION_1_1;
+  bool float16Shaders_ = false;
   VkDevice device_ = VK_NULL_HANDLE;
   uint32_t queueFamily_ = 0;
   VkQueue queue_ = VK_NULL_HANDLE;
