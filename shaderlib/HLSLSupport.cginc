@@ -34,6 +34,15 @@
 // Constants (written out to 11 significant digits; float rounds them).
 // ---------------------------------------------------------------------------
 #define UNITY_PI         3.14159265359
+// The largest finite 16-bit float. Under prism compile --half a value beyond
+// it turns into infinity when it becomes a `half`; PrismHalfRange clamps it
+// first (and is nothing in 32-bit builds, so float results do not change).
+#define HALF_MAX         65504.0
+#if defined(PRISM_HALF_PRECISION)
+	#define PrismHalfRange(x) min((x), HALF_MAX)
+#else
+	#define PrismHalfRange(x) (x)
+#endif
 #define UNITY_TWO_PI     6.28318530718
 #define UNITY_FOUR_PI    12.56637061436
 #define UNITY_HALF_PI    1.57079632679

@@ -86,6 +86,7 @@ std::string preambleFor(const PassVariants& pass, const PassProgram& program, co
   text += "#define SHADER_TARGET " + shaderTargetNumber(program.target) + "\n";
   text += "#define UNITY_VERSION 540\n";
   if (options.colorSpace == ColorSpace::Gamma) text += "#define UNITY_COLORSPACE_GAMMA 1\n";
+  if (options.halfPrecision) text += "#define PRISM_HALF_PRECISION 1\n";
   text += stage == ShaderStage::Vertex ? "#define SHADER_STAGE_VERTEX 1\n" : "#define SHADER_STAGE_FRAGMENT 1\n";
   if (const std::string* lightMode = shaderlab::findTag(pass.pass->tags, "LightMode"))
     text += "#define UNITY_PASS_" + upper(*lightMode) + " 1\n";

@@ -59,7 +59,8 @@ UnityLight CreateLight (Interpolators i) {
 	#endif
 
 	UNITY_LIGHT_ATTENUATION(attenuation, 0, i.worldPos);
-	light.color = (half3)(_LightColor0.rgb * attenuation);
+	// A light brighter than half can hold saturates instead of becoming infinite.
+	light.color = (half3)PrismHalfRange(_LightColor0.rgb * attenuation);
 	light.ndotl = (half)DotClamped(i.normal, light.dir);
 	return light;
 }

@@ -48,6 +48,26 @@ constexpr double kRelativeTolerance = 1e-3;
 constexpr double kAbsoluteTolerance = 1e-3;  // per unit of light intensity
 constexpr double kStepsTolerance = 1;
 
+// The same sweep with the shader compiled with --half (real 16-bit `half`:
+// UnityLight's colour, direction and n.l, UnityIndirect and the attenuation).
+// One rounding to half is 2^-11 relative; a light's colour, direction and n.l
+// are each rounded once and the BRDF combines them, so the bound is 8 half
+// ulps (4e-3) relative, plus the float bound, and 2/255 after the clamp.
+constexpr double kHalfRelativeTolerance = 4e-3;
+constexpr double kHalfStepsTolerance = 2;
+// Below half's normal range (6.1e-5) values are subnormal, spaced 2^-24:
+// a few of those spacings absolute.
+constexpr double kHalfAbsoluteTolerance = 4.0 / (1 << 24);
+// A light whose colour is beyond half's range saturates at HALF_MAX (the
+// tutorial clamps before converting): such cases are checked for finite
+// output only.
+constexpr double kHalfMax = 65504;
+
+struct Tolerance {
+  double relative = kRelativeTolerance, absolute = 0, steps = kStepsTolerance;
+  double largestLight = INFINITY;  // brighter lights are not compared per sample
+};
+
 fs::path scratch(const std::string& name) {
   const fs::path p = fs::temp_directory_path() / ("prism-stability-test-" + std::to_string(getpid()) + "-" + name);
   fs::remove_all(p);
@@ -68,8 +88,12 @@ struct Frame {
 // The tutorial shader compiled once per shader library (gamma space), rendered per scene.
 class Sweep {
  public:
-  explicit Sweep(const std::string& shaderlib) : manifests_(scratch(fs::path(shaderlib).filename().string())) {
+  explicit Sweep(const std::string& shaderlib, bool halfPrecision = false)
+      : manifests_(scratch(fs::path(shaderlib).filename().string() + (halfPrecision ? "-half" : ""))),
+        tolerance_(halfPrecision ? Tolerance{kHalfRelativeTolerance, kHalfAbsoluteTolerance, kHalfStepsTolerance, kHalfMax}
+                                   : Tolerance{}) {
     CompileOptions compile;
+    compile.halfPrecision = halfPrecision;
     compile.includes.shaderlibDir = shaderlib;
     compile.noteDescriptorLayouts = false;
     DiagnosticList d;
@@ -79,6 +103,7 @@ class Sweep {
   }
   ~Sweep() { fs::remove_all(manifests_); }
   bool ok() const { return ok_; }
+  const Tolerance& tolerance() const { return tolerance_; }
   const std::string& log() const { return log_; }
 
   Frame render(const scene::Scene& s, double lightScale) const {
@@ -111,7 +136,7 @@ class Sweep {
       return f;
     }
     f.ref = *ref;
-    const reference::ReferenceComparison c = reference::compareWithReference(f.gpu, f.ref, {kStepsTolerance, true});
+    const reference::ReferenceComparison c = reference::compareWithReference(f.gpu, f.ref, {tolerance_.steps, true});
     f.metrics = c.metrics;
     f.nonFinite = c.metrics.nonFinite;
     for (int y = 0; y < s.height; ++y)
@@ -122,7 +147,8 @@ class Sweep {
         const float* g = f.gpu.texel(x, y);
         const double rs[3] = {r.x, r.y, r.z};
         for (int k = 0; k < 3; ++k) {
-          const double allowed = kRelativeTolerance * std::abs(rs[k]) + kAbsoluteTolerance * lightScale;
+          const double allowed =
+              tolerance_.relative * std::abs(rs[k]) + kAbsoluteTolerance * lightScale + tolerance_.absolute;
           const double excess = std::abs(g[k] - rs[k]) / allowed;
           if (!(excess <= f.worstExcess)) {
             f.worstExcess = std::isfinite(excess) ? excess : INFINITY;
@@ -157,6 +183,7 @@ class Sweep {
   }
 
   fs::path manifests_;
+  Tolerance tolerance_;
   bool ok_ = false;
   std::string log_;
 };
@@ -332,7 +359,7 @@ std::vector<SweepCase> sweepCases() {
   return cases;
 }
 
-void expectStable(const SweepCase& c, const Frame& f) {
+void expectStable(const SweepCase& c, const Frame& f, const Tolerance& tolerance = {}) {
   EXPECT_TRUE(f.problems.empty()) << c.name << ": " << (f.problems.empty() ? "" : f.problems.front());
   EXPECT_EQ(f.nonFinite, 0u) << c.name;
   if (c.expectAdditive) {
@@ -344,10 +371,24 @@ void expectStable(const SweepCase& c, const Frame& f) {
       if (i % 4 != 3 && f.gpu.pixels[i] != 0.0f) ++nonZero;
     EXPECT_EQ(nonZero, 0u) << c.name << ": a light out of range must add exactly 0";
   }
-  if (c.comparePerSample) {
+  if (c.comparePerSample && c.lightScale <= tolerance.largestLight) {
     EXPECT_LE(f.worstExcess, 1.0) << c.name << ": worst sample " << f.worstAt;
-    EXPECT_LE(f.metrics.maxSteps, kStepsTolerance) << c.name;
+    EXPECT_LE(f.metrics.maxSteps, tolerance.steps) << c.name;
   }
+}
+
+TEST(Stability, HalfPrecisionVariantsAreFiniteAndWithinHalfOfTheReference) {
+  const Sweep sweep(IncludeResolver::defaultShaderlibDir(), true);
+  ASSERT_TRUE(sweep.ok()) << sweep.log();
+  double worst = 0, worstSteps = 0;
+  for (const SweepCase& c : sweepCases()) {
+    const Frame f = sweep.render(c.scene, c.lightScale);
+    expectStable(c, f, sweep.tolerance());
+    if (c.comparePerSample && c.lightScale <= kHalfMax) worst = std::max(worst, f.worstExcess), worstSteps = std::max(worstSteps, f.metrics.maxSteps);
+  }
+  RecordProperty("worstExcess", std::to_string(worst));
+  RecordProperty("worstSteps", std::to_string(worstSteps));
+  std::printf("half sweep: worst sample at %.2f of its bound, worst %.3f/255\n", worst, worstSteps);
 }
 
 TEST(Stability, TheExtremeSweepIsFiniteAndMatchesTheReference) {
