@@ -90,6 +90,7 @@ struct Configuration {
   int vertexLights = 4;
   int falloffSize = 1024;
   TexelPrecision falloffPrecision = TexelPrecision::Float32;
+  bool halfPrecision = false;  // prism compile --half: real 16-bit half in the lighting
 };
 
 std::vector<Configuration> configurations() {
@@ -97,6 +98,8 @@ std::vector<Configuration> configurations() {
   for (int size : {16, 64, 256, 1024})
     for (auto [precision, label] : {std::pair{TexelPrecision::Unorm8, "8-bit"}, std::pair{TexelPrecision::Float16, "16f"}})
       out.push_back({"all pixel, falloff " + std::to_string(size) + " " + label, 64, 4, size, precision});
+  out.push_back({"all pixel, half", 64, 4, 1024, TexelPrecision::Float32, true});
+  out.push_back({"pixel 4, half", 4, 4, 1024, TexelPrecision::Float32, true});
   return out;
 }
 
@@ -105,8 +108,14 @@ struct Row {
   std::string configuration;
   size_t drawCalls = 0;
   double frameMs = 0, ratio = 0;
+  std::vector<double> frameSeconds;  // every timed frame of every round
   reference::ComparisonMetrics error;
 };
+
+double medianMs(std::vector<double> seconds) {
+  std::sort(seconds.begin(), seconds.end());
+  return seconds[seconds.size() / 2] * 1e3;
+}
 
 std::optional<Row> measure(const scene::Scene& base, const Configuration& c, int frames,
                            const reference::ReferenceImage& truth) {
@@ -119,6 +128,7 @@ std::optional<Row> measure(const scene::Scene& base, const Configuration& c, int
   options.timedFrames = frames;
   options.falloffTableSize = c.falloffSize;
   options.falloffPrecision = c.falloffPrecision;
+  options.compile.halfPrecision = c.halfPrecision;
   options.device.validation = false;  // timing without the layers
   DiagnosticList diagnostics;
   auto result = runtime::renderScene(s, options, diagnostics);
@@ -126,12 +136,10 @@ std::optional<Row> measure(const scene::Scene& base, const Configuration& c, int
     for (const Diagnostic& d : diagnostics) std::fprintf(stderr, "%s\n", formatDiagnostic(d).c_str());
     return std::nullopt;
   }
-  std::vector<double> t = result->frameSeconds;
-  std::sort(t.begin(), t.end());
   Row r;
   r.configuration = c.name;
   r.drawCalls = result->stats.drawCalls;
-  r.frameMs = t[t.size() / 2] * 1e3;
+  r.frameSeconds = result->frameSeconds;
   r.error = reference::compareWithReference(result->image, truth, {1, true}).metrics;
   return r;
 }
@@ -142,8 +150,14 @@ int main(int argc, char** argv) {
   const int frames = argc > 1 ? std::max(3, std::atoi(argv[1])) : 15;
   const std::string csvPath = argc > 2 ? argv[2] : "accuracy.csv";
   const std::string plotPath = argc > 3 ? argv[3] : "accuracy-plot.png";
+  // Every configuration is measured once per round, rounds one after the
+  // other, so a slow spell of the machine spreads over all of them; a row's
+  // time is the median of all its frames.
+  const int rounds = argc > 4 ? std::max(1, std::atoi(argv[4])) : 3;
   const int size = 256;
   std::vector<Row> rows;
+  for (int round = 0; round < rounds; ++round) {
+  size_t row = 0;
   for (int lights : {1, 2, 4, 8, 16}) {
     const scene::Scene s = sceneWithLights(lights, size);
     std::vector<reference::StandardMaterial> materials;
@@ -161,18 +175,28 @@ int main(int argc, char** argv) {
     DiagnosticList d;
     const auto truth = reference::renderReference(s, materials, truthOptions, d);
     if (!truth) return 1;
-    double allPixelMs = 0;
     for (const Configuration& c : configurations()) {
-      if (lights == 1 && c.name == "all pixel") measure(s, c, frames, *truth);  // warm-up: the first device starts slower
+      if (round == 0 && lights == 1 && c.name == "all pixel") measure(s, c, frames, *truth);  // warm-up: the first device starts slower
       auto r = measure(s, c, frames, *truth);
       if (!r) return 1;
       r->lights = lights;
-      if (c.name == "all pixel") allPixelMs = r->frameMs;
-      r->ratio = r->frameMs / allPixelMs;
-      rows.push_back(*r);
-      std::fprintf(stderr, "%2d lights  %-32s %3zu draws  %7.2f ms  x%.2f  mean %.4f max %.2f steps\n", lights,
-                   c.name.c_str(), r->drawCalls, r->frameMs, r->ratio, r->error.meanSteps, r->error.maxSteps);
+      if (round == 0) {
+        rows.push_back(*r);
+      } else {
+        std::vector<double>& all = rows[row].frameSeconds;
+        all.insert(all.end(), r->frameSeconds.begin(), r->frameSeconds.end());
+      }
+      ++row;
     }
+  }
+  }
+  double allPixelMs = 0;
+  for (Row& r : rows) {
+    r.frameMs = medianMs(r.frameSeconds);
+    if (r.configuration == "all pixel") allPixelMs = r.frameMs;
+    r.ratio = r.frameMs / allPixelMs;
+    std::fprintf(stderr, "%2d lights  %-32s %3zu draws  %7.2f ms  x%.2f  mean %.4f max %.2f steps\n", r.lights,
+                 r.configuration.c_str(), r.drawCalls, r.frameMs, r.ratio, r.error.meanSteps, r.error.maxSteps);
   }
   std::ofstream csv(csvPath);
   csv << "lights,configuration,draw_calls,frame_ms,time_vs_all_pixel,mean_linear,max_linear,mean_steps,max_steps\n";

@@ -41,7 +41,7 @@ Rgb palette(size_t i) {
   static const Rgb colours[] = {{0.1f, 0.1f, 0.1f}, {0.85f, 0.1f, 0.1f}, {0.1f, 0.5f, 0.1f}, {0.1f, 0.2f, 0.85f},
                                 {0.6f, 0.1f, 0.7f}, {0.95f, 0.55f, 0.0f}, {0.0f, 0.65f, 0.65f}, {0.55f, 0.35f, 0.1f},
                                 {0.9f, 0.3f, 0.6f}, {0.4f, 0.4f, 0.4f}, {0.5f, 0.7f, 0.0f}, {0.2f, 0.6f, 1.0f},
-                                {1.0f, 0.8f, 0.1f}};
+                                {1.0f, 0.8f, 0.1f},   {0.55f, 0.0f, 0.25f}, {0.3f, 0.85f, 0.55f}};
   return colours[i % (sizeof colours / sizeof colours[0])];
 }
 

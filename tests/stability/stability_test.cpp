@@ -462,5 +462,28 @@ TEST(Stability, AShaderLibraryWithoutTheGuardsFailsTheSweep) {
   fs::remove_all(lib);
 }
 
+// Without the clamp to HALF_MAX, a half build turns a light brighter than
+// half can hold into infinity: the half sweep must see it.
+TEST(Stability, AHalfBuildWithoutTheRangeClampFailsTheSweep) {
+  const fs::path lib = scratch("unclamped-shaderlib");
+  fs::copy(IncludeResolver::defaultShaderlibDir(), lib, fs::copy_options::recursive);
+  const fs::path support = lib / "HLSLSupport.cginc";
+  std::string text = readFileOrEmpty(support.string());
+  const std::string clamp = "#define PrismHalfRange(x) min((x), HALF_MAX)";
+  const size_t at = text.find(clamp);
+  ASSERT_NE(at, std::string::npos) << "the clamp moved; update this test";
+  text.replace(at, clamp.size(), "#define PrismHalfRange(x) (x)");
+  writeFile(support.string(), text);
+  {
+    const Sweep unclamped(lib.string(), true);
+    ASSERT_TRUE(unclamped.ok()) << unclamped.log();
+    size_t nonFinite = 0;
+    for (const SweepCase& c : sweepCases())
+      if (c.lightScale > kHalfMax) nonFinite += unclamped.render(c.scene, c.lightScale).nonFinite;
+    EXPECT_GT(nonFinite, 0u);
+  }
+  fs::remove_all(lib);
+}
+
 }  // namespace
 }  // namespace prism::test
