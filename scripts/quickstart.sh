@@ -10,6 +10,9 @@ echo
 echo "== prism variants examples/tutorial/My First Lighting Shader.shader"
 build/bin/prism variants "examples/tutorial/My First Lighting Shader.shader"
 echo
+echo "== prism variants ... --scene examples/scenes/mixed-lights.scene.json (the variants that scene draws with)"
+build/bin/prism variants "examples/tutorial/My First Lighting Shader.shader" --scene examples/scenes/mixed-lights.scene.json
+echo
 echo "== prism compile examples/tutorial/My First Lighting Shader.shader -o build/examples/tutorial"
 build/bin/prism compile "examples/tutorial/My First Lighting Shader.shader" -o build/examples/tutorial
 echo "The manifest and SPIR-V blobs are in build/examples/tutorial/ (inspect them with"
