@@ -22,6 +22,8 @@ writes them as a variant collection (docs/COLLECTIONS.md) for
 options:
   -o, --output FILE            the collection to write (required)
   -I DIR                       include folder for the shaders (repeatable)
+  --max-variants N             expand passes of up to N variants (default 65536); compiling
+                               from the collection needs no such limit
   --json                       print the collection on stdout as well
   --diagnostics-format FORMAT  text (default) or json, for messages on stderr
   -h, --help                   show this help
@@ -36,7 +38,7 @@ std::string plural(size_t n, const char* word) { return std::to_string(n) + " " 
 int runCollectCommand(const std::vector<std::string>& args) {
   std::string error;
   const auto parsed = parseArguments(
-      args, {{"o", true}, {"output", true}, {"I", true, true}, {"json"}, {"diagnostics-format", true}, {"help"}, {"h"}},
+      args, {{"o", true}, {"output", true}, {"I", true, true}, {"max-variants", true}, {"json"}, {"diagnostics-format", true}, {"help"}, {"h"}},
       error);
   auto usage = [](const std::string& message) { return usageError("collect", message); };
   if (!parsed) return usage(error);
@@ -52,6 +54,11 @@ int runCollectCommand(const std::vector<std::string>& args) {
     if (!parseDiagnosticsFormat(*text, format)) return usage("--diagnostics-format is text or json, got '" + *text + "'");
 
   CompileOptions options;
+  if (auto text = parsed->value("max-variants")) {
+    auto n = parseCount(*text);
+    if (!n || *n == 0) return usage("--max-variants needs a positive whole number, got '" + *text + "'");
+    options.expansion.maxVariants = *n;
+  }
   options.includes.includeDirs = parsed->values("I");
   options.includes.shaderlibDir = IncludeResolver::defaultShaderlibDir();
   DiagnosticList diagnostics;

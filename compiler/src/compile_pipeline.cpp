@@ -256,7 +256,19 @@ bool parseAndExpand(const std::string& path, const CompileOptions& options, Sour
   out.ast = std::make_unique<shaderlab::Shader>(std::move(*shader));
   const IncludeContext includes{options.includes, files, false};
   const variants::ShortcutTable& shortcuts = options.shortcuts ? *options.shortcuts : variants::ShortcutTable::builtin();
-  out.passes = expandShaderVariants(*out.ast, shortcuts, options.expansion, diagnostics, &includes);
+  // With a collection, a pass too large to expand builds only what is collected for it.
+  variants::ExpansionOptions expansion = options.expansion;
+  std::map<size_t, std::vector<std::vector<std::string>>> wanted;
+  const CollectedShader* collected = options.keepOnly ? options.keepOnly->find(out.ast->name) : nullptr;
+  if (collected && !collected->allVariants) {
+    for (const CollectedVariant& v : collected->variants) wanted[v.pass].push_back(v.keywords);
+    expansion.onlyFor = [&](size_t pass) -> const std::vector<std::vector<std::string>>* {
+      static const std::vector<std::vector<std::string>> none;
+      auto it = wanted.find(pass);
+      return it == wanted.end() ? &none : &it->second;
+    };
+  }
+  out.passes = expandShaderVariants(*out.ast, shortcuts, expansion, diagnostics, &includes);
   if (diagnostics.hasErrors()) return false;
   if (options.keepOnly)
     out.stats.strippedVariants = stripVariants(out.passes, out.ast->name, path, *options.keepOnly, diagnostics).stripped;

@@ -21,7 +21,8 @@ std::vector<PassVariants> expandShaderVariants(const shaderlab::Shader& shader,
         entry.pragmas =
             includes ? collectProgramPragmas(*pass.program, *includes, diagnostics) : pass.program->pragmas;
         const variants::KeywordPragmas pragmas = variants::collectKeywordPragmas(entry.pragmas, shortcuts, diagnostics);
-        entry.variants = variants::expandVariants(pragmas, options, pass.program->location, diagnostics);
+        entry.variants = variants::expandVariants(pragmas, options, pass.program->location, diagnostics,
+                                                  options.onlyFor ? options.onlyFor(entry.index) : nullptr);
       }
       result.push_back(std::move(entry));
     }

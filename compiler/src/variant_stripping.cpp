@@ -72,9 +72,11 @@ StrippingStats stripVariants(std::vector<PassVariants>& passes, const std::strin
                                                     });
                               }),
                list.end());
-    pass.strippedVariants = before - list.size();
+    // A pass built from the wanted list never had the rest: count them from its product.
+    const uint64_t made = pass.variants.fromWantedList ? pass.variants.product : before;
+    pass.strippedVariants = made - list.size();
     stats.kept += list.size();
-    stats.stripped += before - list.size();
+    stats.stripped += made - list.size();
   }
   return stats;
 }

@@ -356,3 +356,34 @@ TEST(CliCompile, ACollectionStripsAndABadOneIsAnError) {
 
 }  // namespace
 }  // namespace prism::test
+
+namespace prism::test {
+namespace {
+
+// A pass too large to expand compiles from a collection: only the collected
+// variants are made, and the rest are counted from the product.
+TEST(CliCompile, AShaderTooLargeToExpandCompilesFromItsCollection) {
+  const std::string shader = "tests/fixtures/collections/huge.shader";
+  const std::string dir = std::filesystem::temp_directory_path() / "prism-cli-huge";
+  const std::string collection = std::filesystem::temp_directory_path() / "prism-cli-huge.collection.json";
+  std::filesystem::remove_all(dir);
+  auto r = runPrism({"compile", shader, "-o", dir, "--no-cache"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(r.err.substr(0, r.err.find('\n')),
+            shader + ":20:4: error: pass has 262144 variants (2 x 2 x 2 x 2 x 2 x 2 x 2 x 2 x 2 x 2 x 2 x 2 x 2 x 2 x "
+                     "2 x 2 x 2 x 2), above the limit of 65536 (raise it with --max-variants)");
+  r = runPrism({"collect", "tests/fixtures/collections/huge.scene.json", "-o", collection, "--max-variants", "300000"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  r = runPrism({"compile", shader, "-o", dir, "--no-cache", "--collection", collection, "--json"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto stats = nlohmann::json::parse(r.out);
+  EXPECT_EQ(stats["variants"], 3);
+  EXPECT_EQ(stats["strippedVariants"], 262144 + 5 - 3);
+  r = runPrism({"render", "tests/fixtures/collections/huge.scene.json", "--manifest", dir, "-o", dir + "/huge.png"});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  std::filesystem::remove_all(dir);
+  std::filesystem::remove(collection);
+}
+
+}  // namespace
+}  // namespace prism::test

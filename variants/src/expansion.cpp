@@ -69,10 +69,47 @@ VariantKey skipMask(const VariantSet& set, const KeywordPragmas& pragmas, Diagno
   return mask;
 }
 
+// Whether one choice of every declaration makes exactly `key`.
+bool madeByChoices(const VariantKey& key, const ChoiceIds& choices) {
+  VariantKey made;
+  for (const auto& ids : choices) {
+    size_t enabled = 0;
+    bool hasNone = false;
+    for (const std::optional<KeywordId>& id : ids) {
+      if (!id) hasNone = true;
+      if (id && key.has(*id)) {
+        ++enabled;
+        made.enable(*id);
+      }
+    }
+    if (enabled > 1 || (enabled == 0 && !hasNone)) return false;
+  }
+  return made == key;
+}
+
+// The wanted combinations the pass makes, in the order given, each once.
+void buildWanted(VariantSet& set, const ChoiceIds& choices, const VariantKey& skip,
+                 const std::vector<std::vector<std::string>>& wanted) {
+  std::unordered_set<VariantKey, VariantKeyHash> seen;
+  for (const std::vector<std::string>& names : wanted) {
+    VariantKey key;
+    bool known = true;
+    for (const std::string& name : names) {
+      const std::optional<KeywordId> id = set.space.find(name);
+      known = known && id.has_value();
+      if (id) key.enable(*id);
+    }
+    if (known && !key.intersects(skip) && madeByChoices(key, choices) && seen.insert(key).second)
+      set.variants.push_back(key);
+  }
+  set.fromWantedList = true;
+}
+
 }  // namespace
 
 VariantSet expandVariants(const KeywordPragmas& pragmas, const ExpansionOptions& options,
-                          const SourceLocation& passLocation, DiagnosticList& diagnostics) {
+                          const SourceLocation& passLocation, DiagnosticList& diagnostics,
+                          const std::vector<std::vector<std::string>>* wanted) {
   VariantSet set;
   set.declarations = pragmas.declarations;
   ChoiceIds choices;
@@ -81,6 +118,10 @@ VariantSet expandVariants(const KeywordPragmas& pragmas, const ExpansionOptions&
     return set;
   }
   for (const auto& ids : choices) set.product = saturatingMultiply(set.product, ids.size());
+  if (set.product > options.maxVariants && wanted && wanted->size() <= options.maxVariants) {
+    buildWanted(set, choices, skipMask(set, pragmas, diagnostics), *wanted);
+    return set;
+  }
   if (set.product > options.maxVariants) {
     const SourceLocation& at = set.declarations.empty() ? passLocation : set.declarations.front().location;
     reportExplosion(set, options, at, diagnostics);

@@ -3,6 +3,8 @@
 // identical keyword combinations kept once and skip_variants applied.
 
 #include <cstdint>
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "prism/diagnostics/diagnostic.h"
@@ -15,6 +17,11 @@ struct ExpansionOptions {
   // A pass whose product of set sizes exceeds this is refused, before any
   // variant is built.
   uint64_t maxVariants = 65536;
+  // Building from a variant collection: the keyword combinations wanted in a
+  // pass (by pass index; null: no list). A pass whose product is above
+  // maxVariants is then not refused: only the listed combinations it makes
+  // are built, and the guard counts those.
+  std::function<const std::vector<std::vector<std::string>>*(size_t passIndex)> onlyFor;
 };
 
 struct VariantSet {
@@ -28,10 +35,15 @@ struct VariantSet {
   uint64_t duplicatesRemoved = 0;
   uint64_t skippedBySkipVariants = 0;
   bool refused = false;  // above ExpansionOptions::maxVariants
+  // Built from a list of wanted combinations instead of the whole product
+  // (too large to enumerate): `variants` holds only those.
+  bool fromWantedList = false;
 };
 
-// `passLocation` anchors diagnostics that concern the pass as a whole.
+// `passLocation` anchors diagnostics that concern the pass as a whole;
+// `wanted` is ExpansionOptions::onlyFor's list for this pass.
 VariantSet expandVariants(const KeywordPragmas& pragmas, const ExpansionOptions& options,
-                          const SourceLocation& passLocation, DiagnosticList& diagnostics);
+                          const SourceLocation& passLocation, DiagnosticList& diagnostics,
+                          const std::vector<std::vector<std::string>>* wanted = nullptr);
 
 }  // namespace prism::variants
