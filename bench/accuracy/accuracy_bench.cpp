@@ -118,7 +118,7 @@ double medianMs(std::vector<double> seconds) {
 }
 
 std::optional<Row> measure(const scene::Scene& base, const Configuration& c, int frames,
-                           const reference::ReferenceImage& truth) {
+                           const reference::ReferenceImage* truth) {
   scene::Scene s = base;
   s.pixelLightCount = c.pixelLights;
   s.vertexLightCount = c.vertexLights;
@@ -140,7 +140,7 @@ std::optional<Row> measure(const scene::Scene& base, const Configuration& c, int
   r.configuration = c.name;
   r.drawCalls = result->stats.drawCalls;
   r.frameSeconds = result->frameSeconds;
-  r.error = reference::compareWithReference(result->image, truth, {1, true}).metrics;
+  if (truth) r.error = reference::compareWithReference(result->image, *truth, {1, true}).metrics;
   return r;
 }
 
@@ -156,10 +156,15 @@ int main(int argc, char** argv) {
   const int rounds = argc > 4 ? std::max(1, std::atoi(argv[4])) : 3;
   const int size = 256;
   std::vector<Row> rows;
-  for (int round = 0; round < rounds; ++round) {
-  size_t row = 0;
+  // Each scene and its ground truth once; the truth is the expensive part.
+  struct LitScene {
+    int lights;
+    scene::Scene scene;
+    reference::ReferenceImage truth;
+  };
+  std::vector<LitScene> scenes;
   for (int lights : {1, 2, 4, 8, 16}) {
-    const scene::Scene s = sceneWithLights(lights, size);
+    scene::Scene s = sceneWithLights(lights, size);
     std::vector<reference::StandardMaterial> materials;
     for (const scene::Object& o : s.objects) {
       reference::StandardMaterial m;
@@ -173,22 +178,28 @@ int main(int argc, char** argv) {
     reference::ReferenceOptions truthOptions;
     truthOptions.lighting = reference::LightingApproximations::groundTruth();
     DiagnosticList d;
-    const auto truth = reference::renderReference(s, materials, truthOptions, d);
+    auto truth = reference::renderReference(s, materials, truthOptions, d);
     if (!truth) return 1;
-    for (const Configuration& c : configurations()) {
-      if (round == 0 && lights == 1 && c.name == "all pixel") measure(s, c, frames, *truth);  // warm-up: the first device starts slower
-      auto r = measure(s, c, frames, *truth);
-      if (!r) return 1;
-      r->lights = lights;
-      if (round == 0) {
-        rows.push_back(*r);
-      } else {
-        std::vector<double>& all = rows[row].frameSeconds;
-        all.insert(all.end(), r->frameSeconds.begin(), r->frameSeconds.end());
-      }
-      ++row;
-    }
+    scenes.push_back({lights, std::move(s), std::move(*truth)});
   }
+  // The error is deterministic: measured in the first round; later rounds add frame times.
+  for (int round = 0; round < rounds; ++round) {
+    size_t row = 0;
+    for (const LitScene& lit : scenes) {
+      for (const Configuration& c : configurations()) {
+        if (round == 0 && row == 0) measure(lit.scene, c, frames, nullptr);  // warm-up: the first device starts slower
+        auto r = measure(lit.scene, c, frames, round == 0 ? &lit.truth : nullptr);
+        if (!r) return 1;
+        r->lights = lit.lights;
+        if (round == 0) {
+          rows.push_back(*r);
+        } else {
+          std::vector<double>& all = rows[row].frameSeconds;
+          all.insert(all.end(), r->frameSeconds.begin(), r->frameSeconds.end());
+        }
+        ++row;
+      }
+    }
   }
   double allPixelMs = 0;
   for (Row& r : rows) {

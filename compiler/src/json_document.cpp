@@ -24,4 +24,24 @@ std::optional<nlohmann::json> parseJsonDocument(const std::string& text, const s
   }
 }
 
+void JsonPathReader::error(const std::string& path, const std::string& message) {
+  diagnostics_.error({file_, 0, 0}, (path.empty() ? "/" : path) + ": " + message);
+  ++errors_;
+}
+
+void JsonPathReader::checkKeys(const nlohmann::json& object, const std::string& path,
+                               std::initializer_list<const char*> known) {
+  for (const auto& [key, value] : object.items()) {
+    bool found = false;
+    for (const char* k : known) found = found || key == k;
+    if (!found) diagnostics_.warning({file_, 0, 0}, path + "/" + key + ": unknown key, ignored");
+  }
+}
+
+bool JsonPathReader::isObject(const nlohmann::json& j, const std::string& path) {
+  if (j.is_object()) return true;
+  error(path, "expected an object");
+  return false;
+}
+
 }  // namespace prism

@@ -11,22 +11,10 @@ namespace {
 using nlohmann::json;
 using nlohmann::ordered_json;
 
-// Reads one collection file, naming the JSON path of every problem.
-class CollectionReader {
+// The collection format's values on the shared JSON-path reader.
+class CollectionReader : public JsonPathReader {
  public:
-  CollectionReader(const std::string& file, DiagnosticList& diagnostics) : file_(file), diagnostics_(diagnostics) {}
-  bool ok() const { return !failed_; }
-
-  void error(const std::string& path, const std::string& message) {
-    diagnostics_.error({file_, 0, 0}, (path.empty() ? "/" : path) + ": " + message);
-    failed_ = true;
-  }
-
-  void checkKeys(const json& object, const std::string& path, std::initializer_list<const char*> known) {
-    for (const auto& [key, value] : object.items())
-      if (std::none_of(known.begin(), known.end(), [&](const char* k) { return key == k; }))
-        diagnostics_.warning({file_, 0, 0}, path + "/" + key + ": unknown key, ignored");
-  }
+  using JsonPathReader::JsonPathReader;
 
   std::optional<std::vector<std::string>> strings(const json& j, const std::string& path) {
     if (!j.is_array()) return error(path, "expected an array of strings"), std::nullopt;
@@ -84,11 +72,6 @@ class CollectionReader {
     if (out.find(s.name)) return error(path + "/shader", "'" + s.name + "' is listed twice");
     out.shaders.push_back(std::move(s));
   }
-
- private:
-  std::string file_;
-  DiagnosticList& diagnostics_;
-  bool failed_ = false;
 };
 
 }  // namespace

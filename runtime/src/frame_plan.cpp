@@ -259,17 +259,20 @@ bool sameMaterial(const scene::Material& a, const scene::Material& b) {
   return a.shader == b.shader && a.numbers == b.numbers && a.textures == b.textures && a.keywords == b.keywords;
 }
 
+std::optional<Mesh> objectMesh(const scene::MeshRef& mesh, DiagnosticList& diagnostics) {
+  if (mesh.primitive == "sphere") return makeSphere();
+  if (mesh.primitive == "cube") return makeCube();
+  if (mesh.primitive == "plane") return makePlane();
+  if (mesh.primitive == "quad") return makeQuad();
+  return loadObj(mesh.objFile, diagnostics);
+}
+
 }  // namespace
 
 std::optional<SceneMeshes> loadSceneMeshes(const scene::Scene& s, DiagnosticList& diagnostics) {
   SceneMeshes out;
   for (const scene::Object& object : s.objects) {
-    const std::string& primitive = object.mesh.primitive;
-    std::optional<Mesh> mesh = primitive == "sphere" ? makeSphere()
-                               : primitive == "cube" ? makeCube()
-                               : primitive == "plane" ? makePlane()
-                               : primitive == "quad" ? std::optional<Mesh>(makeQuad())
-                                                     : loadObj(object.mesh.objFile, diagnostics);
+    std::optional<Mesh> mesh = objectMesh(object.mesh, diagnostics);
     if (!mesh) return std::nullopt;
     const Bounds b = meshBounds(*mesh);
     out.infos.push_back({mesh->positions.size(), b.center, b.extents});
@@ -336,9 +339,13 @@ std::optional<FramePlan> planFrame(const scene::Scene& s, const std::vector<Mesh
       draw.requestedKeywords = keywords;
       keywords = variants::withShaderFeatureDefaults(pass.keywordSpace, keywords);
       auto selection = variants::selectVariant(pass.keywordSpace, keywords);
-      const std::string missing = "shader '" + shader->name + "', pass " + std::to_string(pass.index) + " (" +
-                                  pass.lightMode + "): no variant for " + variants::describeKeywordNames(keywords);
+      // Built only for a missing variant, not for every draw.
+      auto missingMessage = [&] {
+        return "shader '" + shader->name + "', pass " + std::to_string(pass.index) + " (" + pass.lightMode +
+               "): no variant for " + variants::describeKeywordNames(keywords);
+      };
       if (!selection) {
+        const std::string missing = missingMessage();
         if (reportedMissing.insert(missing).second)
           diagnostics.error({s.file, 0, 0}, missing + " (the pass has no variants at all)");
         return std::nullopt;
@@ -346,6 +353,7 @@ std::optional<FramePlan> planFrame(const scene::Scene& s, const std::vector<Mesh
       draw.variant = selection->index;
       draw.exactVariant = selection->exact;
       if (!selection->exact) {
+        const std::string missing = missingMessage();
         const std::string closest = variants::describeKeywordNames(pass.variants[selection->index].keywords);
         if (!options.allowFallback) {
           // Once per missing variant, not once per object that needs it.

@@ -15,33 +15,11 @@ using nlohmann::json;
 namespace prism::scene {
 namespace {
 
-// Walks the JSON with the path of the value being read, so every problem
-// names where it is.
-class Reader {
+// The scene format's values (numbers with ranges, vectors, colours, paths
+// relative to the scene file) on the shared JSON-path reader.
+class Reader : public JsonPathReader {
  public:
-  Reader(const std::string& file, DiagnosticList& diagnostics) : file_(file), diagnostics_(diagnostics) {}
-
-  bool ok() const { return errors_ == 0; }
-
-  void error(const std::string& path, const std::string& message) {
-    diagnostics_.error({file_, 0, 0}, (path.empty() ? "/" : path) + ": " + message);
-    ++errors_;
-  }
-
-  // Warns about keys the format does not have: a typo must not pass silently.
-  void checkKeys(const json& object, const std::string& path, std::initializer_list<const char*> known) {
-    for (const auto& [key, value] : object.items()) {
-      bool found = false;
-      for (const char* k : known) found = found || key == k;
-      if (!found) diagnostics_.warning({file_, 0, 0}, path + "/" + key + ": unknown key, ignored");
-    }
-  }
-
-  bool isObject(const json& j, const std::string& path) {
-    if (j.is_object()) return true;
-    error(path, "expected an object");
-    return false;
-  }
+  using JsonPathReader::JsonPathReader;
 
   void number(const json& parent, const char* key, const std::string& path, double& out, double min = -1e300,
               double max = 1e300) {
@@ -108,7 +86,7 @@ class Reader {
 
   std::string resolve(const std::string& relative) const {
     if (relative.empty() || fs::path(relative).is_absolute()) return relative;
-    return (fs::path(file_).parent_path() / relative).lexically_normal().string();
+    return (fs::path(file()).parent_path() / relative).lexically_normal().string();
   }
 
  private:
@@ -117,9 +95,6 @@ class Reader {
     s << v;
     return s.str();
   }
-  std::string file_;
-  DiagnosticList& diagnostics_;
-  int errors_ = 0;
 };
 
 const std::set<std::string> kDefaultTextures = {"white", "black", "gray", "grey", "bump", "red"};
