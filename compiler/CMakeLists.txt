@@ -25,7 +25,6 @@ add_library(prism_compiler
   src/manifest.cpp
   src/compile_cache.cpp
   src/compile_pipeline.cpp
-  src/json_document.cpp
   src/variant_collection.cpp
   src/variant_stripping.cpp
 )

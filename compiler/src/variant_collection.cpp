@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "prism/compiler/json_document.h"
+#include "prism/diagnostics/json_document.h"
 #include "prism/compiler/source_files.h"
 
 namespace prism {

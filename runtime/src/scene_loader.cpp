@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "prism/compiler/json_document.h"
+#include "prism/diagnostics/json_document.h"
 #include "prism/compiler/source_files.h"
 #include "prism/runtime/scene.h"
 

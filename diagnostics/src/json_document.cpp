@@ -1,4 +1,4 @@
-#include "prism/compiler/json_document.h"
+#include "prism/diagnostics/json_document.h"
 
 namespace prism {
 
