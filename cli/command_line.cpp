@@ -58,13 +58,15 @@ std::optional<ParsedArguments> parseArguments(const std::vector<std::string>& ar
       error = "unknown option '" + arg + "'";
       return std::nullopt;
     }
+    // As the user would write it: -o, --output.
+    const std::string shown = (name.size() == 1 ? "-" : "--") + name;
     if (!spec->repeatable && parsed.has(name)) {
-      error = "option '--" + name + "' given twice";
+      error = "option '" + shown + "' given twice";
       return std::nullopt;
     }
     if (!spec->takesValue) {
       if (inlineValue) {
-        error = "option '--" + name + "' takes no value";
+        error = "option '" + shown + "' takes no value";
         return std::nullopt;
       }
       parsed.options.emplace_back(name, "");
@@ -73,7 +75,7 @@ std::optional<ParsedArguments> parseArguments(const std::vector<std::string>& ar
     if (!inlineValue && spec->valueOptional) inlineValue = "";
     if (!inlineValue) {
       if (i + 1 >= args.size()) {
-        error = "option '--" + name + "' needs a value";
+        error = "option '" + shown + "' needs a value";
         return std::nullopt;
       }
       inlineValue = args[++i];

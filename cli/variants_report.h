@@ -26,7 +26,8 @@ struct ShaderReport {
   const CollectedShader* sceneUse = nullptr;
 };
 
-// The seed's §4.1 format: "// Total snippets: N", then per program pass a
+// The format of Unity's "Compile and show code" variant overview, as quoted in
+// Catlike Coding, "Rendering 5: Multiple Lights": "// Total snippets: N", then per program pass a
 // separator, "// Snippet #i platforms ffffffff:" and its variants; with
 // scenes, "N keyword variants used in scene:" and each one used instead of
 // the variant count.

@@ -24,7 +24,21 @@ add_library(prism_compiler
   src/reflection.cpp
   src/manifest.cpp
   src/compile_cache.cpp
+  src/compile_options.cpp
   src/compile_pipeline.cpp
+  src/build_stamp.cpp
+  src/pipeline/parse_and_expand.cpp
+  src/pipeline/pass_program.cpp
+  src/pipeline/unity_defines.cpp
+  src/pipeline/stage_jobs.cpp
+  src/pipeline/preprocess_stages.cpp
+  src/pipeline/reported_once.cpp
+  src/pipeline/dedupe_programs.cpp
+  src/pipeline/compile_programs.cpp
+  src/pipeline/link_stages.cpp
+  src/pipeline/blobs.cpp
+  src/pipeline/assemble_manifest.cpp
+  src/pipeline/emit_sources.cpp
   src/variant_collection.cpp
   src/variant_stripping.cpp
 )

@@ -24,8 +24,10 @@ add_executable(prism_unit_tests
   unit/pragma_scanner_test.cpp
   unit/parser_test.cpp
   unit/cli_test.cpp
+  unit/cli_preamble_test.cpp
   unit/content_hash_test.cpp
   unit/compile_test.cpp
+  unit/compile_steps_test.cpp
   unit/depfile_test.cpp
   unit/embed_test.cpp
   unit/embedded_build_test.cpp

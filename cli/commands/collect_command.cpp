@@ -3,8 +3,7 @@
 
 #include <iostream>
 
-#include "../command_line.h"
-#include "../diagnostics_output.h"
+#include "../command_preamble.h"
 #include "commands.h"
 #include "prism/compiler/atomic_file.h"
 #include "prism/runtime/variant_collector.h"
@@ -33,48 +32,45 @@ exit status: 0 success, 1 errors in the input, 2 bad usage
 
 std::string plural(size_t n, const char* word) { return std::to_string(n) + " " + word + (n == 1 ? "" : "s"); }
 
+const CommandSpec kCommand{
+    "collect",
+    kUsage,
+    {{"I", true, true}, {"max-variants", true}, {"json"}},
+    OutputOption::Required,
+    /*missingOutput=*/"no output file: give -o COLLECTION.json",
+    /*minPositional=*/1,
+    /*maxPositional=*/kAnyCount,
+    /*badPositionalCount=*/"no scene files"};
+
 }  // namespace
 
 int runCollectCommand(const std::vector<std::string>& args) {
-  std::string error;
-  const auto parsed = parseArguments(
-      args, {{"o", true}, {"output", true}, {"I", true, true}, {"max-variants", true}, {"json"}, {"diagnostics-format", true}, {"help"}, {"h"}},
-      error);
-  auto usage = [](const std::string& message) { return usageError("collect", message); };
-  if (!parsed) return usage(error);
-  if (parsed->has("help") || parsed->has("h")) {
-    std::cout << kUsage;
-    return kExitSuccess;
-  }
-  if (parsed->positional.empty()) return usage("no scene files");
-  const auto output = parsed->value("o") ? parsed->value("o") : parsed->value("output");
-  if (!output) return usage("no output file: give -o COLLECTION.json");
-  DiagnosticsFormat format = DiagnosticsFormat::Text;
-  if (auto text = parsed->value("diagnostics-format"))
-    if (!parseDiagnosticsFormat(*text, format)) return usage("--diagnostics-format is text or json, got '" + *text + "'");
+  const CommandStart commandLine = startCommand(kCommand, args);
+  if (commandLine.exitNow) return *commandLine.exitNow;
+  const CommandArguments& command = commandLine.arguments;
+  const ParsedArguments& parsed = command.parsed;
+  const std::string& output = *command.output;
 
   CompileOptions options;
-  if (auto text = parsed->value("max-variants")) {
+  if (auto text = parsed.value("max-variants")) {
     auto n = parseCount(*text);
-    if (!n || *n == 0) return usage("--max-variants needs a positive whole number, got '" + *text + "'");
+    if (!n || *n == 0) return command.usageError("--max-variants needs a positive whole number, got '" + *text + "'");
     options.expansion.maxVariants = *n;
   }
-  options.includes.includeDirs = parsed->values("I");
+  options.includes.includeDirs = parsed.values("I");
   options.includes.shaderlibDir = IncludeResolver::defaultShaderlibDir();
   DiagnosticList diagnostics;
   std::vector<scene::Scene> scenes;
-  for (const std::string& path : parsed->positional)
+  for (const std::string& path : parsed.positional)
     if (auto scene = scene::loadScene(path, diagnostics)) scenes.push_back(std::move(*scene));
   std::optional<VariantCollection> collection;
   if (!diagnostics.hasErrors()) collection = runtime::collectSceneVariants(scenes, options, diagnostics);
-  std::string why;
   const std::string text = collection ? collectionJson(*collection).dump(2) + "\n" : "";
-  if (collection && !diagnostics.hasErrors() && !writeFileAtomically(*output, text, why))
-    diagnostics.error({*output, 0, 0}, why);
-  writeDiagnostics(std::cerr, diagnostics, format);
+  if (collection && !diagnostics.hasErrors()) writeFileAtomically(output, text, {output, 0, 0}, diagnostics);
+  command.report(diagnostics);
   if (!collection || diagnostics.hasErrors()) return kExitInputErrors;
 
-  if (parsed->has("json")) {
+  if (parsed.has("json")) {
     std::cout << text;
     return kExitSuccess;
   }
@@ -85,7 +81,7 @@ int runCollectCommand(const std::vector<std::string>& args) {
                 << variants::describeKeywordNames(v.keywords) << "\n";
   }
   std::cout << plural(collection->variantCount(), "variant") << " of " << plural(collection->shaders.size(), "shader")
-            << " for " << plural(scenes.size(), "scene") << " -> " << *output << "\n";
+            << " for " << plural(scenes.size(), "scene") << " -> " << output << "\n";
   return kExitSuccess;
 }
 

@@ -18,4 +18,13 @@ int runEmbedCommand(const std::vector<std::string>& args);
 int runCollectCommand(const std::vector<std::string>& args);
 int runValidateCommand(const std::vector<std::string>& args);
 
+struct Subcommand {
+  const char* name;
+  const char* summary;  // one line, for `prism --help`
+  int (*run)(const std::vector<std::string>& args);
+};
+
+// Every subcommand, in the order `prism --help` lists them.
+const std::vector<Subcommand>& subcommands();
+
 }  // namespace prism::cli

@@ -7,8 +7,7 @@
 #include <cstdio>
 #include <iostream>
 
-#include "../command_line.h"
-#include "../diagnostics_output.h"
+#include "../command_preamble.h"
 #include "commands.h"
 #include "prism/compiler/atomic_file.h"
 #include "prism/compiler/compile_cache.h"
@@ -51,8 +50,6 @@ options:
 exit status: 0 success, 1 errors in the input, 2 bad usage
 )";
 
-int usageError(const std::string& message) { return cli::usageError("compile", message); }
-
 // "[=====>      ] 12/40 programs, ETA 3s" on a terminal; nothing otherwise.
 class ProgressBar {
  public:
@@ -74,48 +71,51 @@ class ProgressBar {
   std::chrono::steady_clock::time_point start_;
 };
 
+const CommandSpec kCommand{
+    "compile",
+    kUsage,
+    {{"I", true, true}, {"j", true}, {"jobs", true}, {"O", true, false, true}, {"optimize", true},
+     {"strip-debug"}, {"color-space", true}, {"half"}, {"emit", true}, {"cache", true}, {"no-cache"},
+     {"max-variants", true}, {"collection", true, true}, {"always-include", true, true},
+     {"depfile", true}, {"json"}},
+    OutputOption::Required,
+    /*missingOutput=*/"no output folder: give -o DIR",
+    /*minPositional=*/1,
+    /*maxPositional=*/kAnyCount,
+    /*badPositionalCount=*/"no input files"};
+
 }  // namespace
 
 int runCompileCommand(const std::vector<std::string>& args) {
-  std::string error;
-  const auto parsed = parseArguments(
-      args,
-      {{"o", true}, {"output", true}, {"I", true, true}, {"j", true}, {"jobs", true}, {"O", true, false, true},
-       {"optimize", true}, {"strip-debug"}, {"color-space", true}, {"half"}, {"emit", true}, {"cache", true}, {"no-cache"},
-       {"max-variants", true}, {"collection", true, true}, {"always-include", true, true}, {"depfile", true},
-       {"json"}, {"diagnostics-format", true}, {"help"}, {"h"}},
-      error);
-  if (!parsed) return usageError(error);
-  if (parsed->has("help") || parsed->has("h")) {
-    std::cout << kUsage;
-    return kExitSuccess;
-  }
-  if (parsed->positional.empty()) return usageError("no input files");
-  const auto output = parsed->value("o") ? parsed->value("o") : parsed->value("output");
-  if (!output) return usageError("no output folder: give -o DIR");
-  const auto depfile = parsed->value("depfile");
-  if (depfile && parsed->positional.size() != 1) return usageError("--depfile takes one input file");
+  const CommandStart commandLine = startCommand(kCommand, args);
+  if (commandLine.exitNow) return *commandLine.exitNow;
+  const CommandArguments& command = commandLine.arguments;
+  const ParsedArguments& parsed = command.parsed;
+  auto usageError = [&](const std::string& message) { return command.usageError(message); };
+  const std::string& output = *command.output;
+  const auto depfile = parsed.value("depfile");
+  if (depfile && parsed.positional.size() != 1) return usageError("--depfile takes one input file");
 
   CompileOptions options;
-  options.includes.includeDirs = parsed->values("I");
+  options.includes.includeDirs = parsed.values("I");
   options.includes.shaderlibDir = IncludeResolver::defaultShaderlibDir();
-  if (auto text = parsed->value("j") ? parsed->value("j") : parsed->value("jobs")) {
+  if (auto text = parsed.value("j") ? parsed.value("j") : parsed.value("jobs")) {
     auto n = parseCount(*text);
     if (!n || *n == 0 || *n > 1024) return usageError("--jobs needs a whole number from 1 to 1024, got '" + *text + "'");
     options.jobs = static_cast<unsigned>(*n);
   }
-  if (auto text = parsed->value("O") ? parsed->value("O") : parsed->value("optimize")) {
+  if (auto text = parsed.value("O") ? parsed.value("O") : parsed.value("optimize")) {
     auto level = parseOptimizationLevel(*text);
     if (!level) return usageError("--optimize is none, size or performance, got '" + *text + "'");
     options.optimize = *level;
   }
-  options.stripDebugInfo = parsed->has("strip-debug");
-  options.halfPrecision = parsed->has("half");
-  if (auto text = parsed->value("color-space")) {
+  options.stripDebugInfo = parsed.has("strip-debug");
+  options.halfPrecision = parsed.has("half");
+  if (auto text = parsed.value("color-space")) {
     if (*text != "gamma" && *text != "linear") return usageError("--color-space is gamma or linear, got '" + *text + "'");
     options.colorSpace = *text == "gamma" ? ColorSpace::Gamma : ColorSpace::Linear;
   }
-  if (auto text = parsed->value("emit")) {
+  if (auto text = parsed.value("emit")) {
     size_t start = 0;
     for (;;) {
       const size_t comma = text->find(',', start);
@@ -127,21 +127,18 @@ int runCompileCommand(const std::vector<std::string>& args) {
       start = comma + 1;
     }
   }
-  if (parsed->has("no-cache") && parsed->has("cache")) return usageError("--cache and --no-cache contradict");
-  if (!parsed->has("no-cache")) options.cacheDirectory = parsed->value("cache").value_or(CompileCache::defaultDirectory());
-  if (auto text = parsed->value("max-variants")) {
+  if (parsed.has("no-cache") && parsed.has("cache")) return usageError("--cache and --no-cache contradict");
+  if (!parsed.has("no-cache")) options.cacheDirectory = parsed.value("cache").value_or(CompileCache::defaultDirectory());
+  if (auto text = parsed.value("max-variants")) {
     auto n = parseCount(*text);
     if (!n || *n == 0) return usageError("--max-variants needs a positive whole number, got '" + *text + "'");
     options.expansion.maxVariants = *n;
   }
-  DiagnosticsFormat format = DiagnosticsFormat::Text;
-  if (auto text = parsed->value("diagnostics-format"))
-    if (!parseDiagnosticsFormat(*text, format)) return usageError("--diagnostics-format is text or json, got '" + *text + "'");
-  const bool json = parsed->has("json");
+  const bool json = parsed.has("json");
 
   DiagnosticList setup;
   for (const char* option : {"collection", "always-include"})
-    for (const std::string& path : parsed->values(option)) {
+    for (const std::string& path : parsed.values(option)) {
       auto collection = readCollection(path, setup);
       if (!collection) continue;
       if (!options.keepOnly) options.keepOnly.emplace();
@@ -149,7 +146,7 @@ int runCompileCommand(const std::vector<std::string>& args) {
       options.keepOnlyFiles.push_back(path);
     }
   if (setup.hasErrors()) {
-    writeDiagnostics(std::cerr, setup, format);
+    command.report(setup);
     return kExitInputErrors;
   }
 
@@ -159,15 +156,14 @@ int runCompileCommand(const std::vector<std::string>& args) {
   bool anyErrors = false;
   nlohmann::ordered_json stats = nlohmann::ordered_json::array();
   CompileStats total;
-  for (const std::string& path : parsed->positional) {
+  for (const std::string& path : parsed.positional) {
     DiagnosticList diagnostics;
-    auto built = buildShader(path, options, *output, diagnostics);
-    const std::string manifest = *output + "/" + manifestFileName(path);
-    std::string why;
-    if (built && depfile && !writeFileAtomically(*depfile, makeDepfile(manifest, built->dependencies), why))
-      diagnostics.error({*depfile, 0, 0}, why);
+    auto built = buildShader(path, options, output, diagnostics);
+    const std::string manifest = output + "/" + manifestFileName(path);
+    if (built && depfile)
+      writeFileAtomically(*depfile, makeDepfile(manifest, built->dependencies), {*depfile, 0, 0}, diagnostics);
     diagnostics.sortByLocation();
-    writeDiagnostics(std::cerr, diagnostics, format);
+    command.report(diagnostics);
     if (!built || diagnostics.hasErrors()) {
       anyErrors = true;
       continue;
@@ -197,7 +193,7 @@ int runCompileCommand(const std::vector<std::string>& args) {
                 << " bytes -> " << manifest << "\n";
     }
   }
-  if (json) std::cout << (parsed->positional.size() == 1 && !stats.empty() ? stats[0] : stats).dump(2) << '\n';
+  if (json) std::cout << (parsed.positional.size() == 1 && !stats.empty() ? stats[0] : stats).dump(2) << '\n';
   return anyErrors ? kExitInputErrors : kExitSuccess;
 }
 

@@ -3,8 +3,7 @@
 
 #include <iostream>
 
-#include "../command_line.h"
-#include "../diagnostics_output.h"
+#include "../command_preamble.h"
 #include "commands.h"
 #include "prism/compiler/atomic_file.h"
 #include "prism/runtime/embedded_source.h"
@@ -30,44 +29,40 @@ options:
 exit status: 0 success, 1 errors in the input, 2 bad usage
 )";
 
+const CommandSpec kCommand{
+    "embed",
+    kUsage,
+    {{"header", true}, {"function", true}},
+    OutputOption::Required,
+    /*missingOutput=*/"no output file: give -o OUT.cpp",
+    /*minPositional=*/1,
+    /*maxPositional=*/kAnyCount,
+    /*badPositionalCount=*/"no manifests given"};
+
 }  // namespace
 
 int runEmbedCommand(const std::vector<std::string>& args) {
-  std::string error;
-  const auto parsed = parseArguments(args,
-                                     {{"o", true}, {"output", true}, {"header", true}, {"function", true},
-                                      {"diagnostics-format", true}, {"help"}, {"h"}},
-                                     error);
-  auto usage = [](const std::string& message) { return usageError("embed", message); };
-  if (!parsed) return usage(error);
-  if (parsed->has("help") || parsed->has("h")) {
-    std::cout << kUsage;
-    return kExitSuccess;
-  }
-  if (parsed->positional.empty()) return usage("no manifests given");
-  const auto output = parsed->value("o") ? parsed->value("o") : parsed->value("output");
-  if (!output) return usage("no output file: give -o OUT.cpp");
-  const auto function = parsed->value("function");
-  if (!function) return usage("no function name: give --function NAME");
+  const CommandStart commandLine = startCommand(kCommand, args);
+  if (commandLine.exitNow) return *commandLine.exitNow;
+  const CommandArguments& command = commandLine.arguments;
+  const ParsedArguments& parsed = command.parsed;
+  const std::string& output = *command.output;
+  const auto function = parsed.value("function");
+  if (!function) return command.usageError("no function name: give --function NAME");
   if (!runtime::isQualifiedCppName(*function))
-    return usage("--function needs a C++ name such as my::shaders, got '" + *function + "'");
-  DiagnosticsFormat format = DiagnosticsFormat::Text;
-  if (auto text = parsed->value("diagnostics-format"))
-    if (!parseDiagnosticsFormat(*text, format)) return usage("--diagnostics-format is text or json, got '" + *text + "'");
+    return command.usageError("--function needs a C++ name such as my::shaders, got '" + *function + "'");
 
   DiagnosticList diagnostics;
   std::vector<runtime::ShaderToEmbed> shaders;
-  for (const std::string& manifest : parsed->positional)
+  for (const std::string& manifest : parsed.positional)
     if (auto shader = runtime::readShaderToEmbed(manifest, diagnostics)) shaders.push_back(std::move(*shader));
   if (!diagnostics.hasErrors()) {
     const runtime::EmbeddedSource generated = runtime::generateEmbeddedSource(shaders, *function);
-    std::string why;
-    if (const auto header = parsed->value("header"); header && !writeFileAtomically(*header, generated.header, why))
-      diagnostics.error({*header, 0, 0}, why);
-    else if (!writeFileAtomically(*output, generated.source, why))
-      diagnostics.error({*output, 0, 0}, why);
+    const auto header = parsed.value("header");
+    if (!header || writeFileAtomically(*header, generated.header, {*header, 0, 0}, diagnostics))
+      writeFileAtomically(output, generated.source, {output, 0, 0}, diagnostics);
   }
-  writeDiagnostics(std::cerr, diagnostics, format);
+  command.report(diagnostics);
   return diagnostics.hasErrors() ? kExitInputErrors : kExitSuccess;
 }
 

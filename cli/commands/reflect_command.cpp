@@ -8,8 +8,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "../command_line.h"
-#include "../diagnostics_output.h"
+#include "../command_preamble.h"
 #include "commands.h"
 #include "prism/compiler/manifest.h"
 
@@ -23,8 +22,9 @@ textures with set and binding, stage inputs and outputs with locations and
 HLSL semantics.
 
 options:
-  --json     print JSON instead of tables
-  -h, --help show this help
+  --json                       print JSON instead of tables
+  --diagnostics-format FORMAT  text (default) or json, for messages on stderr
+  -h, --help                   show this help
 
 exit status: 0 success, 1 errors in the input, 2 bad usage
 )";
@@ -112,18 +112,24 @@ bool readManifest(const std::string& path, const std::string& text, std::vector<
   }
 }
 
+const CommandSpec kCommand{
+    "reflect",
+    kUsage,
+    {{"json"}},
+    OutputOption::None,
+    /*missingOutput=*/"",
+    /*minPositional=*/1,
+    /*maxPositional=*/1,
+    /*badPositionalCount=*/"give one manifest or .spv file"};
+
 }  // namespace
 
 int runReflectCommand(const std::vector<std::string>& args) {
-  std::string error;
-  const auto parsed = parseArguments(args, {{"json"}, {"help"}, {"h"}}, error);
-  if (!parsed) return usageError("reflect", error);
-  if (parsed->has("help") || parsed->has("h")) {
-    std::cout << kUsage;
-    return kExitSuccess;
-  }
-  if (parsed->positional.size() != 1) return usageError("reflect", "give one manifest or .spv file");
-  const std::string& path = parsed->positional[0];
+  const CommandStart commandLine = startCommand(kCommand, args);
+  if (commandLine.exitNow) return *commandLine.exitNow;
+  const CommandArguments& command = commandLine.arguments;
+  const ParsedArguments& parsed = command.parsed;
+  const std::string& path = parsed.positional[0];
   DiagnosticList diagnostics;
   std::vector<Titled> entries;
   std::string bytes;
@@ -143,10 +149,10 @@ int runReflectCommand(const std::vector<std::string>& args) {
     readManifest(path, bytes, entries, diagnostics);
   }
   if (diagnostics.hasErrors()) {
-    writeDiagnostics(std::cerr, diagnostics, DiagnosticsFormat::Text);
+    command.report(diagnostics);
     return kExitInputErrors;
   }
-  if (parsed->has("json")) {
+  if (parsed.has("json")) {
     nlohmann::ordered_json list = nlohmann::ordered_json::array();
     for (const Titled& e : entries) list.push_back(reflectionJson(e.reflection));
     std::cout << (entries.size() == 1 ? list[0] : list).dump(2) << '\n';

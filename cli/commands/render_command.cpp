@@ -5,8 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "../command_line.h"
-#include "../diagnostics_output.h"
+#include "../command_preamble.h"
 #include "commands.h"
 #include "prism/compiler/atomic_file.h"
 #include "prism/runtime/renderer.h"
@@ -99,64 +98,60 @@ void printStats(const runtime::RenderResult& r) {
   for (const std::string& f : s.fallbacks) std::cout << "fallback: " << f << "\n";
 }
 
+const CommandSpec kCommand{
+    "render",
+    kUsage,
+    {{"manifest", true}, {"I", true, true}, {"device", true}, {"allow-fallback"}, {"no-batching"},
+     {"float"}, {"half"}, {"frame-debug", true}, {"stats"}, {"json"}},
+    OutputOption::Required,
+    /*missingOutput=*/"no output file: give -o OUT.png",
+    /*minPositional=*/1,
+    /*maxPositional=*/1,
+    /*badPositionalCount=*/"give one scene file"};
+
 }  // namespace
 
 int runRenderCommand(const std::vector<std::string>& args) {
-  std::string error;
-  const auto parsed = parseArguments(args,
-                                     {{"o", true}, {"output", true}, {"manifest", true}, {"I", true, true},
-                                      {"device", true}, {"allow-fallback"}, {"no-batching"}, {"float"}, {"half"},
-                                      {"frame-debug", true}, {"stats"}, {"json"}, {"diagnostics-format", true},
-                                      {"help"}, {"h"}},
-                                     error);
-  auto usage = [](const std::string& message) { return usageError("render", message); };
-  if (!parsed) return usage(error);
-  if (parsed->has("help") || parsed->has("h")) {
-    std::cout << kUsage;
-    return kExitSuccess;
-  }
-  if (parsed->positional.size() != 1) return usage("give one scene file");
-  const auto output = parsed->value("o") ? parsed->value("o") : parsed->value("output");
-  if (!output) return usage("no output file: give -o OUT.png");
-  DiagnosticsFormat format = DiagnosticsFormat::Text;
-  if (auto text = parsed->value("diagnostics-format"))
-    if (!parseDiagnosticsFormat(*text, format)) return usage("--diagnostics-format is text or json, got '" + *text + "'");
+  const CommandStart commandLine = startCommand(kCommand, args);
+  if (commandLine.exitNow) return *commandLine.exitNow;
+  const CommandArguments& command = commandLine.arguments;
+  const ParsedArguments& parsed = command.parsed;
+  const std::string& output = *command.output;
 
   runtime::RenderOptions options;
-  options.manifestDirectory = parsed->value("manifest");
-  options.compile.includes.includeDirs = parsed->values("I");
+  options.manifestDirectory = parsed.value("manifest");
+  options.compile.includes.includeDirs = parsed.values("I");
   options.compile.includes.shaderlibDir = IncludeResolver::defaultShaderlibDir();
-  options.device.device = parsed->value("device").value_or("");
-  options.plan.allowFallback = parsed->has("allow-fallback");
-  options.plan.dynamicBatching = !parsed->has("no-batching");
-  options.floatTarget = parsed->has("float");
-  options.compile.halfPrecision = parsed->has("half");
-  const auto frameDebug = parsed->value("frame-debug");
+  options.device.device = parsed.value("device").value_or("");
+  options.plan.allowFallback = parsed.has("allow-fallback");
+  options.plan.dynamicBatching = !parsed.has("no-batching");
+  options.floatTarget = parsed.has("float");
+  options.compile.halfPrecision = parsed.has("half");
+  const auto frameDebug = parsed.value("frame-debug");
   options.frameDebug = frameDebug.has_value();
 
   DiagnosticList diagnostics;
-  auto scene = scene::loadScene(parsed->positional[0], diagnostics);
+  auto scene = scene::loadScene(parsed.positional[0], diagnostics);
   std::optional<runtime::RenderResult> result;
   if (scene) result = runtime::renderScene(*scene, options, diagnostics);
   if (result) {
     for (const std::string& message : result->validationMessages)
-      diagnostics.error({parsed->positional[0], 0, 0}, "Vulkan validation: " + message);
+      diagnostics.error({parsed.positional[0], 0, 0}, "Vulkan validation: " + message);
     std::error_code ignored;
     if (frameDebug) std::filesystem::create_directories(*frameDebug, ignored);
-    if (!diagnostics.hasErrors()) writePng(result->image, *output, diagnostics);
+    if (!diagnostics.hasErrors()) writePng(result->image, output, diagnostics);
     if (frameDebug && !diagnostics.hasErrors()) {
       for (size_t i = 0; i < result->afterEachDraw.size(); ++i)
         writePng(result->afterEachDraw[i], *frameDebug + "/draw-" + std::to_string(i) + ".png", diagnostics);
-      std::string why;
-      if (!writeFileAtomically(*frameDebug + "/draws.json", drawsJson(*result).dump(2) + "\n", why))
-        diagnostics.error({*frameDebug, 0, 0}, why);
+      writeFileAtomically(*frameDebug + "/draws.json", drawsJson(*result).dump(2) + "\n", {*frameDebug, 0, 0},
+                          diagnostics);
     }
   }
-  writeDiagnostics(std::cerr, diagnostics, format);
+  command.report(diagnostics);
   if (!result || diagnostics.hasErrors()) return kExitInputErrors;
-  if (parsed->has("json"))
+  if (parsed.has("json"))
     std::cout << statsJson(*result).dump(2) << "\n";
-  else if (parsed->has("stats"))
+  else if (parsed.has("stats"))
     printStats(*result);
   return kExitSuccess;
 }

@@ -7,8 +7,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "../command_line.h"
-#include "../diagnostics_output.h"
+#include "../command_preamble.h"
 #include "commands.h"
 #include "prism/compiler/atomic_file.h"
 #include "prism/validation/report_format.h"
@@ -52,40 +51,40 @@ bool writeImage(const Image& image, const std::string& path, DiagnosticList& dia
   return isValidImage(image) && writePng(image, path, diagnostics);
 }
 
+const CommandSpec kCommand{
+    "validate",
+    kUsage,
+    {{"scene", true, true}, {"model", true}, {"threshold", true}, {"size", true}, {"color-space", true},
+     {"I", true, true}, {"device", true}, {"json"}},
+    OutputOption::Optional,
+    /*missingOutput=*/"",
+    /*minPositional=*/0,
+    /*maxPositional=*/1,
+    /*badPositionalCount=*/"give one shader, manifest or manifest folder"};
+
 }  // namespace
 
 int runValidateCommand(const std::vector<std::string>& args) {
-  std::string error;
-  const auto parsed = parseArguments(args,
-                                     {{"o", true}, {"output", true}, {"scene", true, true}, {"model", true},
-                                      {"threshold", true}, {"size", true}, {"color-space", true}, {"I", true, true},
-                                      {"device", true}, {"json"}, {"diagnostics-format", true}, {"help"}, {"h"}},
-                                     error);
-  auto usage = [](const std::string& message) { return usageError("validate", message); };
-  if (!parsed) return usage(error);
-  if (parsed->has("help") || parsed->has("h")) {
-    std::cout << kUsage;
-    return kExitSuccess;
-  }
+  const CommandStart commandLine = startCommand(kCommand, args);
+  if (commandLine.exitNow) return *commandLine.exitNow;
+  const CommandArguments& command = commandLine.arguments;
+  const ParsedArguments& parsed = command.parsed;
+  auto usage = [&](const std::string& message) { return command.usageError(message); };
   validation::ValidationOptions options;
-  options.scenes = parsed->values("scene");
-  if (parsed->positional.size() > 1) return usage("give one shader, manifest or manifest folder");
-  if (parsed->positional.empty() && options.scenes.empty()) return usage("give a shader, a manifest folder or --scene");
-  DiagnosticsFormat format = DiagnosticsFormat::Text;
-  if (auto text = parsed->value("diagnostics-format"))
-    if (!parseDiagnosticsFormat(*text, format)) return usage("--diagnostics-format is text or json, got '" + *text + "'");
-  if (auto model = parsed->value("model")) {
+  options.scenes = parsed.values("scene");
+  if (parsed.positional.empty() && options.scenes.empty()) return usage("give a shader, a manifest folder or --scene");
+  if (auto model = parsed.value("model")) {
     if (*model == "auto") options.model = validation::LightingModel::Auto;
     else if (*model == "standard") options.model = validation::LightingModel::Standard;
     else if (*model == "none") options.model = validation::LightingModel::None;
     else return usage("--model is auto, standard or none, got '" + *model + "'");
   }
-  if (auto threshold = parsed->value("threshold")) {
+  if (auto threshold = parsed.value("threshold")) {
     char* end = nullptr;
     options.thresholdSteps = std::strtod(threshold->c_str(), &end);
     if (threshold->empty() || *end || !(options.thresholdSteps >= 0)) return usage("--threshold takes a number >= 0");
   }
-  if (auto size = parsed->value("size")) {
+  if (auto size = parsed.value("size")) {
     int w = 0, h = 0;
     char tail = 0;
     if (std::sscanf(size->c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 8 || h < 8 || w > 4096 || h > 4096)
@@ -93,15 +92,15 @@ int runValidateCommand(const std::vector<std::string>& args) {
     options.width = w;
     options.height = h;
   }
-  if (auto space = parsed->value("color-space")) {
+  if (auto space = parsed.value("color-space")) {
     if (*space == "gamma") options.colorSpaces = {ColorSpace::Gamma};
     else if (*space == "linear") options.colorSpaces = {ColorSpace::Linear};
     else if (*space != "both") return usage("--color-space is gamma, linear or both, got '" + *space + "'");
   }
-  options.compile.includes.includeDirs = parsed->values("I");
+  options.compile.includes.includeDirs = parsed.values("I");
   options.compile.includes.shaderlibDir = IncludeResolver::defaultShaderlibDir();
-  options.device.device = parsed->value("device").value_or("");
-  const auto output = parsed->value("o") ? parsed->value("o") : parsed->value("output");
+  options.device.device = parsed.value("device").value_or("");
+  const std::optional<std::string>& output = command.output;
 
   // Compiled manifests and generated textures: inside the report folder, or a private temporary one.
   std::error_code ignored;
@@ -111,22 +110,23 @@ int runValidateCommand(const std::vector<std::string>& args) {
   fs::create_directories(options.workDirectory, ignored);
 
   DiagnosticList diagnostics;
-  const auto report = validation::validate(parsed->positional.empty() ? "" : parsed->positional[0], options, diagnostics);
+  const auto report = validation::validate(parsed.positional.empty() ? "" : parsed.positional[0], options, diagnostics);
   if (report && output) {
     for (const validation::ValidationCase& c : report->cases) {
       writeImage(c.gpu, (fs::path(*output) / validation::imageFile(c, "gpu")).string(), diagnostics);
       writeImage(c.reference, (fs::path(*output) / validation::imageFile(c, "reference")).string(), diagnostics);
       writeImage(c.heatMap, (fs::path(*output) / validation::imageFile(c, "diff")).string(), diagnostics);
     }
-    std::string why;
-    if (!writeFileAtomically((fs::path(*output) / "report.md").string(), validation::reportMarkdown(*report), why) ||
-        !writeFileAtomically((fs::path(*output) / "report.html").string(), validation::reportHtml(*report), why))
-      diagnostics.error({*output, 0, 0}, why);
+    const SourceLocation at{*output, 0, 0};
+    if (writeFileAtomically((fs::path(*output) / "report.md").string(), validation::reportMarkdown(*report), at,
+                            diagnostics))
+      writeFileAtomically((fs::path(*output) / "report.html").string(), validation::reportHtml(*report), at,
+                          diagnostics);
   }
   if (temporary) fs::remove_all(options.workDirectory, ignored);
-  writeDiagnostics(std::cerr, diagnostics, format);
+  command.report(diagnostics);
   if (!report || diagnostics.hasErrors()) return kExitInputErrors;
-  if (parsed->has("json")) {
+  if (parsed.has("json")) {
     std::cout << validation::reportJson(*report);
   } else {
     for (const validation::ValidationCase& c : report->cases) {

@@ -4,8 +4,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "../command_line.h"
-#include "../diagnostics_output.h"
+#include "../command_preamble.h"
 #include "../variants_report.h"
 #include "commands.h"
 #include "prism/compiler/shaderlab/parser.h"
@@ -33,8 +32,6 @@ options:
 exit status: 0 success, 1 errors in the input, 2 bad usage
 )";
 
-int usageError(const std::string& message) { return cli::usageError("variants", message); }
-
 bool readFile(const std::string& path, std::string& text) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return false;
@@ -44,42 +41,42 @@ bool readFile(const std::string& path, std::string& text) {
   return true;
 }
 
+const CommandSpec kCommand{
+    "variants",
+    kUsage,
+    {{"json"}, {"max-variants", true}, {"list-limit", true}, {"shortcuts", true, true}, {"scene", true, true},
+     {"I", true, true}},
+    OutputOption::None,
+    /*missingOutput=*/"",
+    /*minPositional=*/1,
+    /*maxPositional=*/kAnyCount,
+    /*badPositionalCount=*/"no input files"};
+
 }  // namespace
 
 int runVariantsCommand(const std::vector<std::string>& args) {
-  std::string error;
-  const auto parsed = parseArguments(args,
-                                     {{"json"}, {"max-variants", true}, {"list-limit", true},
-                                      {"shortcuts", true, true}, {"scene", true, true}, {"I", true, true}, {"diagnostics-format", true},
-                                      {"help"}, {"h"}},
-                                     error);
-  if (!parsed) return usageError(error);
-  if (parsed->has("help") || parsed->has("h")) {
-    std::cout << kUsage;
-    return kExitSuccess;
-  }
-  if (parsed->positional.empty()) return usageError("no input files");
+  const CommandStart commandLine = startCommand(kCommand, args);
+  if (commandLine.exitNow) return *commandLine.exitNow;
+  const CommandArguments& command = commandLine.arguments;
+  const ParsedArguments& parsed = command.parsed;
 
   variants::ExpansionOptions expansion;
-  if (auto text = parsed->value("max-variants")) {
+  if (auto text = parsed.value("max-variants")) {
     auto n = parseCount(*text);
-    if (!n || *n == 0) return usageError("--max-variants needs a positive whole number, got '" + *text + "'");
+    if (!n || *n == 0) return command.usageError("--max-variants needs a positive whole number, got '" + *text + "'");
     expansion.maxVariants = *n;
   }
   size_t listLimit = 4096;
-  if (auto text = parsed->value("list-limit")) {
+  if (auto text = parsed.value("list-limit")) {
     auto n = parseCount(*text);
-    if (!n) return usageError("--list-limit needs a whole number, got '" + *text + "'");
+    if (!n) return command.usageError("--list-limit needs a whole number, got '" + *text + "'");
     listLimit = static_cast<size_t>(*n);
   }
-  DiagnosticsFormat format = DiagnosticsFormat::Text;
-  if (auto text = parsed->value("diagnostics-format"))
-    if (!parseDiagnosticsFormat(*text, format)) return usageError("--diagnostics-format is text or json, got '" + *text + "'");
-  const bool json = parsed->has("json");
+  const bool json = parsed.has("json");
 
   DiagnosticList setup;
   variants::ShortcutTable shortcuts = variants::ShortcutTable::builtin();
-  for (const std::string& path : parsed->values("shortcuts")) {
+  for (const std::string& path : parsed.values("shortcuts")) {
     std::string text;
     if (!readFile(path, text))
       setup.error({path, 0, 0}, "cannot open shortcut table");
@@ -87,16 +84,16 @@ int runVariantsCommand(const std::vector<std::string>& args) {
       shortcuts.load(text, path, setup);
   }
   IncludeResolver resolver;
-  resolver.includeDirs = parsed->values("I");
+  resolver.includeDirs = parsed.values("I");
   resolver.shaderlibDir = IncludeResolver::defaultShaderlibDir();
   SourceFileCache files;
   const IncludeContext includes{resolver, files, true};
 
   // The scenes' variants, by the renderer's own selection.
   std::optional<VariantCollection> sceneUse;
-  if (parsed->has("scene")) {
+  if (parsed.has("scene")) {
     std::vector<scene::Scene> scenes;
-    for (const std::string& path : parsed->values("scene"))
+    for (const std::string& path : parsed.values("scene"))
       if (auto scene = scene::loadScene(path, setup)) scenes.push_back(std::move(*scene));
     CompileOptions options;
     options.includes = resolver;
@@ -104,12 +101,12 @@ int runVariantsCommand(const std::vector<std::string>& args) {
     options.shortcuts = &shortcuts;
     if (!setup.hasErrors()) sceneUse = runtime::collectSceneVariants(scenes, options, setup);
   }
-  if (!setup.empty()) writeDiagnostics(std::cerr, setup, format);
+  if (!setup.empty()) command.report(setup);
   if (setup.hasErrors()) return kExitInputErrors;
 
   std::vector<ShaderReport> reports;
   bool anyErrors = false;
-  for (const std::string& path : parsed->positional) {
+  for (const std::string& path : parsed.positional) {
     ShaderReport& report = reports.emplace_back();
     report.file = path;
     if (auto shader = shaderlab::parseShaderLabFile(path, report.diagnostics)) {
@@ -136,7 +133,7 @@ int runVariantsCommand(const std::vector<std::string>& args) {
 
   for (size_t i = 0; i < reports.size(); ++i) {
     const ShaderReport& report = reports[i];
-    writeDiagnostics(std::cerr, report.diagnostics, format);
+    command.report(report.diagnostics);
     // A report from a file with errors would be guesswork: show the errors only.
     if (report.diagnostics.hasErrors() || !report.shader) continue;
     if (reports.size() > 1) std::cout << (i > 0 ? "\n" : "") << "// Shader \"" << report.shader->name << "\" (" << report.file << ")\n";

@@ -10,7 +10,8 @@
 
 namespace prism {
 
-bool writeFileAtomically(const std::string& path, std::string_view content, std::string& error) {
+bool writeFileAtomically(const std::string& path, std::string_view content, const SourceLocation& at,
+                         DiagnosticList& diagnostics) {
   // A device or pipe (/dev/null, /dev/stdout) cannot be replaced by a rename: write into it.
   std::error_code ignored;
   const std::filesystem::file_status status = std::filesystem::status(path, ignored);
@@ -18,7 +19,7 @@ bool writeFileAtomically(const std::string& path, std::string_view content, std:
     std::ofstream out(path, std::ios::binary);
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
     if (out) return true;
-    error = "cannot write '" + path + "'";
+    diagnostics.error(at, "cannot write '" + path + "'");
     return false;
   }
   static std::atomic<unsigned> counter{0};
@@ -27,19 +28,19 @@ bool writeFileAtomically(const std::string& path, std::string_view content, std:
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) {
-      error = "cannot create '" + temporary + "': " + std::strerror(errno);
+      diagnostics.error(at, "cannot create '" + temporary + "': " + std::strerror(errno));
       return false;
     }
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
     out.close();
     if (!out) {
-      error = "cannot write '" + temporary + "'";
+      diagnostics.error(at, "cannot write '" + temporary + "'");
       std::remove(temporary.c_str());
       return false;
     }
   }
   if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    error = "cannot rename '" + temporary + "' to '" + path + "': " + std::strerror(errno);
+    diagnostics.error(at, "cannot rename '" + temporary + "' to '" + path + "': " + std::strerror(errno));
     std::remove(temporary.c_str());
     return false;
   }

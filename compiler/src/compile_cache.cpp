@@ -50,14 +50,13 @@ std::optional<CompileCache::Entry> CompileCache::load(const std::string& key) {
   Entry entry;
   entry.spirv.resize(spirvBytes / 4);
   std::memcpy(entry.spirv.data(), payload.data() + 8, spirvBytes);
+  const nlohmann::json reflection = nlohmann::json::parse(payload.substr(8 + spirvBytes), nullptr,
+                                                         /*allow_exceptions=*/false);
+  if (reflection.is_discarded()) return corrupt();
   std::string error;
-  try {
-    auto reflection = reflectionFromJson(nlohmann::json::parse(payload.substr(8 + spirvBytes)), error);
-    if (!reflection) return corrupt();
-    entry.reflection = std::move(*reflection);
-  } catch (const std::exception&) {
-    return corrupt();
-  }
+  auto read = reflectionFromJson(reflection, error);
+  if (!read) return corrupt();
+  entry.reflection = std::move(*read);
   return entry;
 }
 
@@ -70,8 +69,8 @@ void CompileCache::store(const std::string& key, const Entry& entry) {
   const std::string path = pathOf(key);
   std::error_code ignored;
   fs::create_directories(fs::path(path).parent_path(), ignored);
-  std::string error;
-  writeFileAtomically(path, kMagic + sha256Hex(payload) + "\n" + payload, error);
+  DiagnosticList unwritten;  // best effort: a miss next time
+  writeFileAtomically(path, kMagic + sha256Hex(payload) + "\n" + payload, {path, 0, 0}, unwritten);
 }
 
 }  // namespace prism

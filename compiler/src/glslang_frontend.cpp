@@ -6,6 +6,8 @@
 #include <glslang/build_info.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <limits>
 #include <mutex>
 #include <regex>
 #include <set>
@@ -148,7 +150,9 @@ void translateLog(const std::string& log, const std::string& fileName, SourceFil
     if (m[4] == "declaration" && m[5] == "Expected" && diagnostics.hasErrors()) continue;
     const Severity severity = m[1] == "ERROR" ? Severity::Error : Severity::Warning;
     const std::string file = m[2];
-    const int lineNumber = std::stoi(m[3]);
+    // A line beyond int (from a `#line` directive) is not worth an exception: clamp it.
+    const long long parsedLine = std::strtoll(m[3].str().c_str(), nullptr, 10);
+    const int lineNumber = static_cast<int>(std::min<long long>(parsedLine, std::numeric_limits<int>::max()));
     const std::string token = m[4];
     std::string message = m[5];
     if (token == "#include" && includer) {

@@ -113,12 +113,7 @@ bool writePng(const Image& image, const std::string& path, DiagnosticList& diagn
     diagnostics.error(at, "cannot encode PNG");
     return false;
   }
-  std::string error;
-  if (!writeFileAtomically(path, png, error)) {
-    diagnostics.error(at, error.empty() ? "cannot write file" : error);
-    return false;
-  }
-  return true;
+  return writeFileAtomically(path, png, at, diagnostics);
 }
 
 Image solidImage(int width, int height, double r, double g, double b, double a) {

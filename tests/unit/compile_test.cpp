@@ -389,8 +389,9 @@ TEST(Shaderlib, TwoLightKeywordsAtOnceAreRefused) {
 // `prism collect -o /dev/stdout` must write into the device, not rename a
 // regular file over it.
 TEST(AtomicFile, WritesIntoADeviceInsteadOfReplacingIt) {
-  std::string error;
-  EXPECT_TRUE(writeFileAtomically("/dev/null", "text", error)) << error;
+  DiagnosticList diagnostics;
+  EXPECT_TRUE(writeFileAtomically("/dev/null", "text", {"/dev/null", 0, 0}, diagnostics));
+  EXPECT_TRUE(diagnostics.empty());
   EXPECT_FALSE(std::filesystem::is_regular_file("/dev/null"));
   EXPECT_TRUE(std::filesystem::is_character_file("/dev/null"));
 }

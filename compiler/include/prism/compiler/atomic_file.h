@@ -5,9 +5,12 @@
 #include <string>
 #include <string_view>
 
+#include "prism/diagnostics/diagnostic.h"
+
 namespace prism {
 
-// False, with `error` set, when the file cannot be written.
-bool writeFileAtomically(const std::string& path, std::string_view content, std::string& error);
+// False, with an error at `at`, when the file cannot be written.
+bool writeFileAtomically(const std::string& path, std::string_view content, const SourceLocation& at,
+                         DiagnosticList& diagnostics);
 
 }  // namespace prism

@@ -1,20 +1,26 @@
 #pragma once
 // `prism compile`: every variant of every pass to validated SPIR-V with
-// reflection and a manifest. The steps, in order:
+// reflection and a manifest. compileShader runs these steps in order, each in
+// its own file under prism/compiler/pipeline/ with its inputs and outputs as
+// structs, and stops after the first step that reports an error:
 //
-//   1. parse the ShaderLab file                      (shaderlab::parseShaderLab)
-//   2. expand each pass's variants, pragmas of #included files counted
-//   3. per variant and stage: the defines, then preprocess  (glslang, parallel)
-//   4. identical preprocessed text per stage is one program  (dedupe)
-//   5. per unique program: cache, else compile, optimize, reflect, strip,
-//      validate                                       (glslang, SPIRV-Tools, SPIRV-Cross; parallel)
-//   6. identical SPIR-V is one blob; check stage interfaces; count descriptor layouts
-//   7. optionally cross-compile each blob to GLSL / MSL / HLSL
+//   parseAndExpand       parse, expand each pass's variants (pragmas of #included
+//                        files counted), strip to a collection, read each program
+//   planStageJobs        one job per variant and stage, with Unity's predefined
+//                        macros (unity_defines.h)
+//   preprocessStages     glslang's preprocessor, in parallel
+//   dedupePrograms       identical preprocessed text per stage is one program
+//   compilePrograms      per unique program: cache, else compile, optimize,
+//                        reflect, strip, validate (in parallel)
+//   linkStages           pair each variant's stages by key, check the stage
+//                        interface, count descriptor layouts
+//   collectBlobs         identical SPIR-V is one blob
+//   assembleManifest     the manifest model
+//   emitSources          optionally SPIRV-Cross GLSL / MSL / HLSL per blob
 //
 // Output never depends on the number of threads.
 
 #include <cstdint>
-#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -22,38 +28,12 @@
 #include <string>
 #include <vector>
 
+#include "prism/compiler/compile_options.h"
 #include "prism/compiler/manifest.h"
 #include "prism/compiler/shader_variants.h"
-#include "prism/compiler/source_files.h"
-#include "prism/compiler/spirv_tools.h"
-#include "prism/compiler/variant_collection.h"
 #include "prism/diagnostics/diagnostic.h"
 
 namespace prism {
-
-enum class ColorSpace { Gamma, Linear };
-
-struct CompileOptions {
-  OptimizationLevel optimize = OptimizationLevel::Performance;
-  bool stripDebugInfo = false;
-  ColorSpace colorSpace = ColorSpace::Gamma;  // gamma defines UNITY_COLORSPACE_GAMMA
-  bool halfPrecision = false;                 // `half` as 16-bit floats (compileStage)
-  std::vector<std::string> emit;              // any of "glsl", "msl", "hlsl"
-  unsigned jobs = 0;                          // 0: one per core
-  std::optional<std::string> cacheDirectory;  // nullopt: no cache
-  IncludeResolver includes;
-  variants::ExpansionOptions expansion;
-  const variants::ShortcutTable* shortcuts = nullptr;  // null: the built-in table
-  // A note when a pass's variants need different descriptor layouts (for
-  // `prism compile`; the renderer builds layouts per variant anyway).
-  bool noteDescriptorLayouts = true;
-  // Compile only the variants these name (prism compile --collection,
-  // --always-include); nullopt compiles every variant.
-  std::optional<VariantCollection> keepOnly;
-  std::vector<std::string> keepOnlyFiles;  // where `keepOnly` was read from: inputs of the build
-  // Called as unique programs finish (from worker threads, one at a time).
-  std::function<void(size_t done, size_t total)> progress;
-};
 
 struct CompileStats {
   size_t variants = 0;
@@ -82,7 +62,7 @@ struct CompiledShader {
 std::optional<CompiledShader> compileShader(const std::string& path, const CompileOptions& options,
                                             DiagnosticList& diagnostics);
 
-// Steps 1-2 only: the manifest's passes, render state and keyword spaces,
+// parseAndExpand only: the manifest's passes, render state and keyword spaces,
 // with variants that name no blob. What the runtime needs to choose
 // variants (`prism collect`) without compiling anything.
 std::optional<CompiledShader> expandShaderFile(const std::string& path, const CompileOptions& options,

@@ -1,0 +1,43 @@
+#pragma once
+// Step: pair each variant's vertex and fragment programs (by StageKey, not by
+// job order), check that the vertex outputs feed the fragment inputs, and
+// count the distinct descriptor layouts of each pass's variants.
+
+#include <string>
+#include <vector>
+
+#include "prism/compiler/compile_options.h"
+#include "prism/compiler/pipeline/compile_programs.h"
+#include "prism/compiler/pipeline/dedupe_programs.h"
+#include "prism/compiler/pipeline/parse_and_expand.h"
+#include "prism/compiler/pipeline/stage_jobs.h"
+#include "prism/diagnostics/diagnostic.h"
+
+namespace prism::pipeline {
+
+struct LinkedVariant {
+  std::vector<std::string> keywords;
+  std::string vertexBlob, fragmentBlob;  // hashes
+};
+
+struct LinkedPass {
+  std::vector<LinkedVariant> variants;  // empty for a pass without a program
+  size_t descriptorLayouts = 0;
+};
+
+struct LinkInputs {
+  const ExpandedShader& shader;
+  const std::vector<StageJob>& jobs;
+  const DedupedPrograms& deduped;
+  const CompiledPrograms& compiled;  // every program compiled
+};
+
+// One per pass of the shader.
+std::vector<LinkedPass> linkStages(const LinkInputs& inputs, const CompileOptions& options,
+                                   DiagnosticList& diagnostics);
+
+// Every variant with its keywords and no blobs, for a build that stops after
+// expansion (expandShaderFile).
+std::vector<LinkedPass> unlinkedPasses(const ExpandedShader& shader);
+
+}  // namespace prism::pipeline

@@ -1,0 +1,27 @@
+#pragma once
+// What compiling one pass needs from its program: the entry points and target
+// its pragmas name, and its source chunks as one text.
+
+#include <optional>
+#include <string>
+
+#include "prism/compiler/glslang_frontend.h"
+#include "prism/compiler/shader_variants.h"
+#include "prism/diagnostics/diagnostic.h"
+
+namespace prism::pipeline {
+
+struct PassProgram {
+  std::string vertexEntry, fragmentEntry;
+  std::string target = "2.5";  // `#pragma target`, Unity's default
+  std::string text;            // the chunks, each behind a #line directive
+
+  const std::string& entryPoint(ShaderStage stage) const {
+    return stage == ShaderStage::Vertex ? vertexEntry : fragmentEntry;
+  }
+};
+
+// nullopt, with an error at the program, when an entry point pragma is missing.
+std::optional<PassProgram> readPassProgram(const PassVariants& pass, DiagnosticList& diagnostics);
+
+}  // namespace prism::pipeline

@@ -1,0 +1,40 @@
+#pragma once
+// The macros Unity's shader compiler predefines for one stage of one variant
+// (SHADER_API_*, SHADER_TARGET, UNITY_VERSION, UNITY_PASS_*, the keywords).
+// One function from the stage's facts to the list, so the table can become
+// data (one Unity compiler profile per platform) without touching the steps.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "prism/compiler/compile_options.h"
+#include "prism/compiler/glslang_frontend.h"
+
+namespace prism::pipeline {
+
+struct PredefinedMacro {
+  std::string name;
+  std::string value;
+};
+
+// Everything the predefined macros depend on.
+struct StageDefineInputs {
+  ShaderStage stage = ShaderStage::Vertex;
+  std::string target = "2.5";            // `#pragma target`
+  std::optional<std::string> lightMode;  // the pass's LightMode tag, when it has one
+  ColorSpace colorSpace = ColorSpace::Gamma;
+  bool halfPrecision = false;
+  std::vector<std::string> keywords;  // the variant's keywords this stage sees, in keyword order
+};
+
+// In the order they are defined (docs/COMPILER.md lists them).
+std::vector<PredefinedMacro> unityPredefinedMacros(const StageDefineInputs& inputs);
+
+// "#define NAME VALUE\n" for each, compiled before the program.
+std::string definePreamble(const std::vector<PredefinedMacro>& macros);
+
+// "3.0" -> "30", as Unity's SHADER_TARGET; "25" when there are no digits.
+std::string shaderTargetNumber(const std::string& target);
+
+}  // namespace prism::pipeline

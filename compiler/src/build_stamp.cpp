@@ -1,0 +1,92 @@
+#include "prism/compiler/build_stamp.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "prism/compiler/atomic_file.h"
+#include "prism/compiler/content_hash.h"
+#include "prism/compiler/glslang_frontend.h"
+#include "prism/compiler/pipeline/compile_programs.h"
+
+namespace fs = std::filesystem;
+
+namespace prism {
+namespace {
+
+std::string fileSha(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "missing";
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return sha256Hex(buffer.str());
+}
+
+// Every entry of `files` (path -> hash) names a file whose content has that hash.
+bool allCurrent(const nlohmann::json& files, const fs::path& base, std::set<std::string>* names) {
+  if (!files.is_object()) return false;
+  for (const auto& [file, sha] : files.items()) {
+    if (!sha.is_string() || fileSha((base / file).string()) != sha.get_ref<const std::string&>()) return false;
+    if (names) names->insert(file);
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string buildStampPath(const std::string& cacheDirectory, const std::string& shaderPath,
+                           const CompileOptions& options, const std::string& outputDirectory) {
+  Sha256 h;
+  h.field("prism " PRISM_VERSION).field(glslangVersion()).field(spirvToolsVersion());
+  h.field(shaderPath).field(fs::absolute(outputDirectory).lexically_normal().string());
+  h.field(optimizationLevelName(options.optimize)).field(options.stripDebugInfo ? "strip" : "keep");
+  h.field(colorSpaceName(options.colorSpace));
+  if (options.halfPrecision) h.field("half");
+  for (const std::string& language : options.emit) h.field("emit " + language);
+  for (const std::string& dir : options.includes.includeDirs) h.field("-I " + dir);
+  h.field(options.includes.shaderlibDir).field(std::to_string(options.expansion.maxVariants));
+  if (options.keepOnly) h.field("keep only").field(collectionJson(*options.keepOnly).dump());
+  for (const variants::Shortcut& s : shortcutTableOf(options).shortcuts()) {
+    h.field(s.name);
+    for (const auto& set : s.sets)
+      for (const std::string& keyword : set) h.field(keyword);
+  }
+  return cacheDirectory + "/stamps/" + h.finishHex() + ".json";
+}
+
+std::optional<std::set<std::string>> upToDateDependencies(const std::string& stampPath,
+                                                          const std::string& outputDirectory) {
+  std::ifstream in(stampPath);
+  if (!in) return std::nullopt;
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  const nlohmann::json stamp = nlohmann::json::parse(buffer.str(), nullptr, /*allow_exceptions=*/false);
+  if (!stamp.is_object() || !stamp.contains("inputs") || !stamp.contains("outputs")) return std::nullopt;
+  // Inputs are recorded with absolute or working-folder paths, outputs relative to the output folder.
+  std::set<std::string> dependencies;
+  if (!allCurrent(stamp["inputs"], fs::path(), &dependencies)) return std::nullopt;
+  if (!allCurrent(stamp["outputs"], fs::path(outputDirectory), nullptr)) return std::nullopt;
+  return dependencies;
+}
+
+void writeBuildStamp(const std::string& stampPath, const CompiledShader& compiled, const std::string& manifestPath) {
+  nlohmann::ordered_json stamp;
+  nlohmann::ordered_json inputs = nlohmann::ordered_json::object();
+  for (const std::string& file : compiled.dependencies) inputs[file] = fileSha(file);
+  stamp["inputs"] = inputs;
+  // Every output with its hash: an edited or deleted output means a rebuild.
+  nlohmann::ordered_json outputs = nlohmann::ordered_json::object();
+  outputs[fs::path(manifestPath).filename().string()] = fileSha(manifestPath);
+  for (const auto& [hash, spirv] : compiled.blobs) outputs[blobFileName(hash)] = hash;
+  for (const auto& [file, text] : compiled.extraFiles) outputs[file] = sha256Hex(text);
+  stamp["outputs"] = outputs;
+  std::error_code ignored;
+  fs::create_directories(fs::path(stampPath).parent_path(), ignored);
+  DiagnosticList unwritten;
+  const std::string text = stamp.dump(1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+  writeFileAtomically(stampPath, text, {stampPath, 0, 0}, unwritten);
+}
+
+}  // namespace prism

@@ -1,0 +1,37 @@
+#include "prism/compiler/pipeline/dedupe_programs.h"
+
+#include <unordered_map>
+
+#include "prism/compiler/content_hash.h"
+
+namespace prism::pipeline {
+
+std::string programKey(ShaderStage stage, const std::string& entryPoint, const std::string& preprocessed,
+                       const CompileOptions& options) {
+  Sha256 h;
+  h.field("prism " PRISM_VERSION).field(glslangVersion()).field(spirvToolsVersion());
+  h.field(optimizationLevelName(options.optimize)).field(options.stripDebugInfo ? "strip" : "keep");
+  if (options.halfPrecision) h.field("half");
+  h.field(stageName(stage)).field(entryPoint).field(preprocessed);
+  return h.finishHex();
+}
+
+DedupedPrograms dedupePrograms(const ExpandedShader& shader, const std::vector<StageJob>& jobs,
+                               const std::vector<std::optional<std::string>>& preprocessed,
+                               const CompileOptions& options) {
+  DedupedPrograms out;
+  out.programOfJob.resize(jobs.size());
+  std::unordered_map<std::string, size_t> byKey;
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    const StageKey& job = jobs[i].key;
+    const std::string& entry = shader.programs[job.pass]->entryPoint(job.stage);
+    std::string key = programKey(job.stage, entry, *preprocessed[i], options);
+    auto [it, added] = byKey.emplace(key, out.programs.size());
+    if (added) out.programs.push_back({i, 0, std::move(key)});
+    out.programOfJob[i] = it->second;
+    ++out.programs[it->second].jobCount;
+  }
+  return out;
+}
+
+}  // namespace prism::pipeline

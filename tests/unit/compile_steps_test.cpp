@@ -1,0 +1,216 @@
+// The compile pipeline's steps one by one, and its inputs that must never
+// abort: malformed stamps and cache entries, names that cannot be JSON.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+
+#include "prism/compiler/atomic_file.h"
+#include "prism/compiler/build_stamp.h"
+#include "prism/compiler/compile_pipeline.h"
+#include "prism/compiler/content_hash.h"
+#include "prism/compiler/pipeline/compile_programs.h"
+#include "prism/compiler/pipeline/dedupe_programs.h"
+#include "prism/compiler/pipeline/link_stages.h"
+#include "prism/compiler/pipeline/parse_and_expand.h"
+#include "prism/compiler/pipeline/preprocess_stages.h"
+#include "prism/compiler/pipeline/stage_jobs.h"
+#include "prism/compiler/pipeline/unity_defines.h"
+#include "run_command.h"
+#include "temp_dir.h"
+
+namespace prism {
+namespace {
+
+namespace fs = std::filesystem;
+using test::TempDir;
+
+std::string source(const std::string& relative) { return std::string(test::sourceDir()) + "/" + relative; }
+
+const std::string kFragmentOnly = "tests/fixtures/compile/fragment-only-keyword.shader";
+
+CompileOptions options() {
+  CompileOptions o;
+  o.includes.shaderlibDir = source("shaderlib");
+  o.jobs = 2;
+  return o;
+}
+
+std::vector<std::string> names(const std::vector<pipeline::PredefinedMacro>& macros) {
+  std::vector<std::string> out;
+  for (const auto& m : macros) out.push_back(m.name + "=" + m.value);
+  return out;
+}
+
+TEST(UnityDefines, InTheDocumentedOrder) {
+  pipeline::StageDefineInputs inputs;
+  inputs.stage = ShaderStage::Fragment;
+  inputs.target = "3.0";
+  inputs.lightMode = "ForwardAdd";
+  inputs.halfPrecision = true;
+  inputs.keywords = {"POINT", "FOG_LINEAR"};
+  EXPECT_EQ(names(pipeline::unityPredefinedMacros(inputs)),
+            (std::vector<std::string>{"SHADER_API_VULKAN=1", "SHADER_TARGET=30", "UNITY_VERSION=540",
+                                      "UNITY_COLORSPACE_GAMMA=1", "PRISM_HALF_PRECISION=1", "SHADER_STAGE_FRAGMENT=1",
+                                      "UNITY_PASS_FORWARDADD=1", "POINT=1", "FOG_LINEAR=1"}));
+  EXPECT_EQ(pipeline::definePreamble({{"A", "1"}, {"B", "30"}}), "#define A 1\n#define B 30\n");
+}
+
+TEST(UnityDefines, LinearAndNoLightModeDefineNeither) {
+  pipeline::StageDefineInputs inputs;
+  inputs.colorSpace = ColorSpace::Linear;
+  EXPECT_EQ(names(pipeline::unityPredefinedMacros(inputs)),
+            (std::vector<std::string>{"SHADER_API_VULKAN=1", "SHADER_TARGET=25", "UNITY_VERSION=540",
+                                      "SHADER_STAGE_VERTEX=1"}));
+  EXPECT_EQ(pipeline::shaderTargetNumber("3.0"), "30");
+  EXPECT_EQ(pipeline::shaderTargetNumber("4.5"), "45");
+  EXPECT_EQ(pipeline::shaderTargetNumber("5"), "50");
+  EXPECT_EQ(pipeline::shaderTargetNumber("gl"), "25");
+}
+
+// Runs the steps up to linking on `jobs` in the given order.
+std::vector<pipeline::LinkedPass> linkInOrder(const pipeline::ExpandedShader& shader,
+                                              const std::vector<pipeline::StageJob>& jobs, const CompileOptions& o,
+                                              DiagnosticList& diagnostics) {
+  using namespace pipeline;
+  SourceFileCache files;
+  const std::string path = source(kFragmentOnly);
+  const auto preprocessed = preprocessStages({shader, jobs, path, o.includes, 2}, files, diagnostics);
+  const DedupedPrograms deduped = dedupePrograms(shader, jobs, preprocessed, o);
+  const CompiledPrograms compiled = compilePrograms({shader, jobs, preprocessed, deduped, 2}, o, files, diagnostics);
+  return linkStages({shader, jobs, deduped, compiled}, o, diagnostics);
+}
+
+// The fragment-only fixture, parsed and expanded, and its stage jobs.
+struct PlannedShader {
+  pipeline::ExpandedShader shader;
+  std::vector<pipeline::StageJob> jobs;
+};
+
+PlannedShader planFragmentOnly(const CompileOptions& o) {
+  DiagnosticList diagnostics;
+  SourceFileCache files;
+  auto shader = pipeline::parseAndExpand(source(kFragmentOnly), o, files, diagnostics);
+  EXPECT_TRUE(shader && !diagnostics.hasErrors());
+  if (!shader) return {};
+  auto jobs = pipeline::planStageJobs(*shader, o);
+  return {std::move(*shader), std::move(jobs)};
+}
+
+TEST(CompileSteps, StagesArePairedByKeyNotByJobOrder) {
+  const CompileOptions o = options();
+  DiagnosticList diagnostics;
+  PlannedShader planned = planFragmentOnly(o);
+  const pipeline::ExpandedShader* shader = &planned.shader;
+  std::vector<pipeline::StageJob>& jobs = planned.jobs;
+  ASSERT_EQ(jobs.size(), 8u);  // 4 variants x 2 stages
+  const auto inOrder = linkInOrder(*shader, jobs, o, diagnostics);
+  std::reverse(jobs.begin(), jobs.end());
+  const auto reversed = linkInOrder(*shader, jobs, o, diagnostics);
+  EXPECT_FALSE(diagnostics.hasErrors());
+  ASSERT_EQ(inOrder.size(), 1u);
+  ASSERT_EQ(reversed.size(), 1u);
+  ASSERT_EQ(inOrder[0].variants.size(), 4u);
+  for (size_t v = 0; v < 4; ++v) {
+    EXPECT_EQ(reversed[0].variants[v].keywords, inOrder[0].variants[v].keywords);
+    EXPECT_EQ(reversed[0].variants[v].vertexBlob, inOrder[0].variants[v].vertexBlob);
+    EXPECT_EQ(reversed[0].variants[v].fragmentBlob, inOrder[0].variants[v].fragmentBlob);
+  }
+  // The fragment-only keyword shares the vertex program and changes the fragment one.
+  EXPECT_EQ(inOrder[0].variants[0].vertexBlob, inOrder[0].variants[1].vertexBlob);
+  EXPECT_NE(inOrder[0].variants[0].fragmentBlob, inOrder[0].variants[1].fragmentBlob);
+}
+
+TEST(CompileSteps, JobsAreOnePerVariantAndStageWithTheStageKeywords) {
+  const auto jobs = planFragmentOnly(options()).jobs;
+  ASSERT_EQ(jobs.size(), 8u);
+  for (const pipeline::StageJob& job : jobs) {
+    const bool fragmentOnlyDefined = job.preamble.find("#define FRAGMENT_ONLY 1\n") != std::string::npos;
+    if (job.key.stage == ShaderStage::Vertex) {
+      EXPECT_FALSE(fragmentOnlyDefined) << job.preamble;
+    }
+  }
+  EXPECT_NE(jobs[3].preamble.find("#define FRAGMENT_ONLY 1\n"), std::string::npos) << jobs[3].preamble;
+}
+
+// Everything a malformed stamp can be: each only means a full build.
+TEST(BuildStamp, AMalformedStampMeansARebuildNotAnAbort) {
+  TempDir cache, out;
+  CompileOptions o = options();
+  o.cacheDirectory = cache.str();
+  const std::string shader = source(kFragmentOnly);
+  const std::string stamp = buildStampPath(cache.str(), shader, o, out.str());
+  DiagnosticList diagnostics;
+  ASSERT_TRUE(buildShader(shader, o, out.str(), diagnostics));
+  ASSERT_TRUE(fs::exists(stamp));
+  EXPECT_TRUE(upToDateDependencies(stamp, out.str()));
+  for (const char* text : {"", "not json", "[1, 2]", "{\"inputs\": 5, \"outputs\": {}}",
+                           "{\"inputs\": {\"a\": 1}, \"outputs\": {}}", "{\"outputs\": {}}",
+                           "{\"inputs\": {}, \"outputs\": {\"x.manifest.json\": null}}"}) {
+    test::writeFile(stamp, text);
+    EXPECT_FALSE(upToDateDependencies(stamp, out.str())) << text;
+    auto built = buildShader(shader, o, out.str(), diagnostics);
+    ASSERT_TRUE(built) << text;
+    EXPECT_FALSE(built->upToDate) << text;
+  }
+  EXPECT_FALSE(diagnostics.hasErrors());
+}
+
+// An entry whose own hash is right but whose reflection is not JSON, or not
+// reflection: a miss, counted as corrupt, recompiled.
+TEST(CompileCache, AnEntryWithMalformedReflectionIsCorruptNotAnAbort) {
+  for (const char* reflection : {"{not json", "[]", "{\"stage\": 7}"}) {
+    TempDir cache;
+    CompileOptions o = options();
+    o.cacheDirectory = cache.str();
+    DiagnosticList diagnostics;
+    ASSERT_TRUE(compileShader(source(kFragmentOnly), o, diagnostics));
+    size_t rewritten = 0;
+    for (const auto& entry : fs::recursive_directory_iterator(cache.str())) {
+      if (!entry.is_regular_file() || entry.path().extension() != ".entry") continue;
+      const std::string file = test::readFileOrEmpty(entry.path().string());
+      const size_t header = file.find('\n') + 65;  // magic line, then the hash and a newline
+      uint64_t spirvBytes = 0;
+      std::memcpy(&spirvBytes, file.data() + header, 8);
+      const std::string payload = file.substr(header, 8 + spirvBytes) + reflection;
+      test::writeFile(entry.path().string(), file.substr(0, file.find('\n') + 1) + sha256Hex(payload) + "\n" + payload);
+      ++rewritten;
+    }
+    ASSERT_GT(rewritten, 0u);
+    auto again = compileShader(source(kFragmentOnly), o, diagnostics);
+    ASSERT_TRUE(again) << reflection;
+    EXPECT_EQ(again->stats.corruptCacheEntries, rewritten) << reflection;
+    EXPECT_EQ(again->stats.cacheHits, 0u) << reflection;
+    EXPECT_FALSE(diagnostics.hasErrors());
+  }
+}
+
+// JSON text is UTF-8; a shader whose file name is not cannot have a manifest,
+// and says so instead of aborting.
+TEST(CompileSteps, AFileNameThatIsNotUtf8IsAnErrorNotAnAbort) {
+  TempDir work, out;
+  const std::string shader = work.str() + "/bad\xff" "name.shader";
+  test::writeFile(shader, test::readFileOrEmpty(source(kFragmentOnly)));
+  DiagnosticList diagnostics;
+  auto compiled = compileShader(shader, options(), diagnostics);
+  ASSERT_TRUE(compiled);
+  EXPECT_FALSE(writeCompiledShader(*compiled, out.str(), diagnostics));
+  ASSERT_TRUE(diagnostics.hasErrors());
+  EXPECT_NE(diagnostics.items().back().message.find("cannot write the manifest"), std::string::npos);
+  const auto r = test::runPrism({"compile", "--no-cache", shader, "-o", out.str()});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_NE(r.err.find("cannot write the manifest"), std::string::npos) << r.err;
+}
+
+TEST(AtomicFile, AFileThatCannotBeWrittenIsADiagnosticAtTheGivenPlace) {
+  DiagnosticList diagnostics;
+  EXPECT_FALSE(writeFileAtomically("/no/such/folder/file.txt", "text", {"out", 0, 0}, diagnostics));
+  ASSERT_EQ(diagnostics.items().size(), 1u);
+  EXPECT_EQ(diagnostics.items()[0].location.file, "out");
+  EXPECT_EQ(diagnostics.items()[0].message.find("cannot create '/no/such/folder/file.txt.tmp-"), 0u);
+}
+
+}  // namespace
+}  // namespace prism
