@@ -8,12 +8,12 @@ include(CMakePackageConfigHelpers)
 set(PRISM_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/Prism CACHE STRING
     "Where the package config goes, relative to the prefix")
 
-install(TARGETS prism prism_runtime prism_compiler prism_variants prism_diagnostics
+install(TARGETS prism prism_runtime prism_scene prism_compiler prism_variants prism_io prism_diagnostics
   EXPORT PrismTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-foreach(module IN ITEMS diagnostics variants compiler runtime)
+foreach(module IN ITEMS diagnostics io variants compiler scene runtime)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
 # The installed prism looks for it at <bin>/../share/prism/shaderlib.

@@ -14,7 +14,6 @@ add_library(prism_compiler
   src/shaderlab/pragma_scanner.cpp
   src/shader_variants.cpp
   src/shaderlab_json.cpp
-  src/atomic_file.cpp
   src/depfile.cpp
   src/content_hash.cpp
   src/source_files.cpp
@@ -37,7 +36,7 @@ target_compile_definitions(prism_compiler PRIVATE
   PRISM_VERSION="${PROJECT_VERSION}"
   PRISM_SHADERLIB_DIR="${PROJECT_SOURCE_DIR}/shaderlib")
 target_link_libraries(prism_compiler
-  PUBLIC prism_variants prism_diagnostics nlohmann_json::nlohmann_json Threads::Threads
+  PUBLIC prism_variants prism_io prism_diagnostics nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE $<BUILD_INTERFACE:prism_warnings>
           glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits glslang::HLSL
           SPIRV-Tools-opt SPIRV-Tools-static

@@ -1,24 +1,15 @@
-# The renderer and its scene model. Vulkan comes through the loader
+# The Vulkan forward renderer over the scene model (scene/). Vulkan comes through the loader
 # (libvulkan); lavapipe is the default device.
 find_package(Vulkan REQUIRED)
 
 add_library(prism_runtime
-  src/math.cpp
-  src/mesh.cpp
-  src/image.cpp
-  src/stb_impl.cpp
   src/vulkan_context.cpp
   src/gpu_resources.cpp
   src/render_target.cpp
-  src/scene_loader.cpp
-  src/light_assignment.cpp
-  src/spherical_harmonics.cpp
   src/shader_library.cpp
-  src/procedural_sky.cpp
   src/frame_plan.cpp
   src/uniform_writer.cpp
   src/renderer.cpp
-  src/image_compare.cpp
   src/embedded_source.cpp
   src/variant_collector.cpp
 )
@@ -27,5 +18,5 @@ target_include_directories(prism_runtime PUBLIC
 set_target_properties(prism_runtime PROPERTIES EXPORT_NAME runtime)
 add_library(Prism::runtime ALIAS prism_runtime)
 target_link_libraries(prism_runtime
-  PUBLIC prism_compiler prism_diagnostics Vulkan::Vulkan
+  PUBLIC prism_compiler prism_scene prism_diagnostics Vulkan::Vulkan
   PRIVATE $<BUILD_INTERFACE:prism_warnings>)

@@ -19,7 +19,7 @@
 #include "prism/runtime/renderer.h"
 
 using namespace prism;
-using math::Vec3;
+using scene::Vec3;
 
 namespace {
 
@@ -89,17 +89,17 @@ struct Configuration {
   int pixelLights = 64;
   int vertexLights = 4;
   int falloffSize = 1024;
-  TexelPrecision falloffPrecision = TexelPrecision::Float32;
+  scene::TexelPrecision falloffPrecision = scene::TexelPrecision::Float32;
   bool halfPrecision = false;  // prism compile --half: real 16-bit half in the lighting
 };
 
 std::vector<Configuration> configurations() {
   std::vector<Configuration> out = {{"all pixel"}, {"pixel 4", 4}, {"pixel 1", 1}, {"pixel 0", 0}, {"SH only", 0, 0}};
   for (int size : {16, 64, 256, 1024})
-    for (auto [precision, label] : {std::pair{TexelPrecision::Unorm8, "8-bit"}, std::pair{TexelPrecision::Float16, "16f"}})
+    for (auto [precision, label] : {std::pair{scene::TexelPrecision::Unorm8, "8-bit"}, std::pair{scene::TexelPrecision::Float16, "16f"}})
       out.push_back({"all pixel, falloff " + std::to_string(size) + " " + label, 64, 4, size, precision});
-  out.push_back({"all pixel, half", 64, 4, 1024, TexelPrecision::Float32, true});
-  out.push_back({"pixel 4, half", 4, 4, 1024, TexelPrecision::Float32, true});
+  out.push_back({"all pixel, half", 64, 4, 1024, scene::TexelPrecision::Float32, true});
+  out.push_back({"pixel 4, half", 4, 4, 1024, scene::TexelPrecision::Float32, true});
   return out;
 }
 
@@ -168,7 +168,7 @@ int main(int argc, char** argv) {
     std::vector<reference::StandardMaterial> materials;
     for (const scene::Object& o : s.objects) {
       reference::StandardMaterial m;
-      m.albedo = *defaultTexture("white");
+      m.albedo = *scene::defaultTexture("white");
       const auto& tint = o.material.numbers.at("_Tint");
       m.tint = {tint[0], tint[1], tint[2]};
       m.metallic = o.material.numbers.at("_Metallic")[0];

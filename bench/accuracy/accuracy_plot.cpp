@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "prism/runtime/image.h"
+#include "prism/scene/image.h"
 
 namespace {
 
-using prism::Image;
+using prism::scene::Image;
 
 struct Rgb {
   float r, g, b;
@@ -49,7 +49,7 @@ Rgb palette(size_t i) {
 
 bool writeAccuracyPlot(const std::vector<PlotPoint>& points, const std::string& path, prism::DiagnosticList& diagnostics) {
   const int width = 1100, height = 700, left = 90, right = 760, top = 40, bottom = 620;
-  Image image = prism::solidImage(width, height, 1, 1, 1, 1);
+  Image image = prism::scene::solidImage(width, height, 1, 1, 1, 1);
   std::vector<std::string> names;
   double maxRatio = 1;
   for (const PlotPoint& p : points) {
@@ -90,5 +90,5 @@ bool writeAccuracyPlot(const std::vector<PlotPoint>& points, const std::string& 
     fill(image, right + 20, y, right + 32, y + 12, palette(i));
     text(image, right + 40, y - 2, names[i], black);
   }
-  return prism::writePng(image, path, diagnostics);
+  return prism::scene::writePng(image, path, diagnostics);
 }

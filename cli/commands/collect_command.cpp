@@ -6,7 +6,7 @@
 #include "../command_line.h"
 #include "../diagnostics_output.h"
 #include "commands.h"
-#include "prism/compiler/atomic_file.h"
+#include "prism/io/atomic_file.h"
 #include "prism/runtime/variant_collector.h"
 
 namespace prism::cli {

@@ -10,7 +10,7 @@
 #include "../command_line.h"
 #include "../diagnostics_output.h"
 #include "commands.h"
-#include "prism/compiler/atomic_file.h"
+#include "prism/io/atomic_file.h"
 #include "prism/compiler/compile_cache.h"
 #include "prism/compiler/compile_pipeline.h"
 #include "prism/compiler/depfile.h"

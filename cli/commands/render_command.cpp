@@ -8,7 +8,7 @@
 #include "../command_line.h"
 #include "../diagnostics_output.h"
 #include "commands.h"
-#include "prism/compiler/atomic_file.h"
+#include "prism/io/atomic_file.h"
 #include "prism/runtime/renderer.h"
 
 namespace prism::cli {
@@ -143,10 +143,10 @@ int runRenderCommand(const std::vector<std::string>& args) {
       diagnostics.error({parsed->positional[0], 0, 0}, "Vulkan validation: " + message);
     std::error_code ignored;
     if (frameDebug) std::filesystem::create_directories(*frameDebug, ignored);
-    if (!diagnostics.hasErrors()) writePng(result->image, *output, diagnostics);
+    if (!diagnostics.hasErrors()) scene::writePng(result->image, *output, diagnostics);
     if (frameDebug && !diagnostics.hasErrors()) {
       for (size_t i = 0; i < result->afterEachDraw.size(); ++i)
-        writePng(result->afterEachDraw[i], *frameDebug + "/draw-" + std::to_string(i) + ".png", diagnostics);
+        scene::writePng(result->afterEachDraw[i], *frameDebug + "/draw-" + std::to_string(i) + ".png", diagnostics);
       std::string why;
       if (!writeFileAtomically(*frameDebug + "/draws.json", drawsJson(*result).dump(2) + "\n", why))
         diagnostics.error({*frameDebug, 0, 0}, why);

@@ -10,7 +10,7 @@
 #include "../command_line.h"
 #include "../diagnostics_output.h"
 #include "commands.h"
-#include "prism/compiler/atomic_file.h"
+#include "prism/io/atomic_file.h"
 #include "prism/validation/report_format.h"
 #include "prism/validation/validation.h"
 
@@ -48,8 +48,8 @@ options:
 exit status: 0 every case passed, 1 a case failed or the input has errors, 2 bad usage
 )";
 
-bool writeImage(const Image& image, const std::string& path, DiagnosticList& diagnostics) {
-  return isValidImage(image) && writePng(image, path, diagnostics);
+bool writeImage(const scene::Image& image, const std::string& path, DiagnosticList& diagnostics) {
+  return scene::isValidImage(image) && scene::writePng(image, path, diagnostics);
 }
 
 }  // namespace

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "prism/compiler/atomic_file.h"
+#include "prism/io/atomic_file.h"
 #include "prism/compiler/content_hash.h"
 #include "prism/compiler/manifest.h"
 

@@ -13,7 +13,7 @@
 #include <tuple>
 #include <unordered_map>
 
-#include "prism/compiler/atomic_file.h"
+#include "prism/io/atomic_file.h"
 #include "prism/compiler/compile_cache.h"
 #include "prism/compiler/content_hash.h"
 #include "prism/compiler/glslang_frontend.h"

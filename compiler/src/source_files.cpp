@@ -9,17 +9,6 @@ namespace fs = std::filesystem;
 
 namespace prism {
 
-std::optional<std::string> readSourceFile(const std::string& path, DiagnosticList& diagnostics) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diagnostics.error({path, 0, 0}, "cannot open file");
-    return std::nullopt;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 std::vector<std::string> IncludeResolver::searchOrder(const std::string& includingFile) const {
   std::vector<std::string> order;
   const std::string own = fs::path(includingFile).parent_path().string();

@@ -5,13 +5,13 @@
 namespace prism::reference {
 namespace {
 
-using math::Mat4;
-using math::Vec3;
-using math::Vec4;
+using scene::Mat4;
+using scene::Vec3;
+using scene::Vec4;
 
 // Rigid world → light-local: origin at the light, +z along its forward axis.
 Mat4 rigidWorldToLight(const scene::Light& light) {
-  return math::inverse(math::translation(light.position) * math::rotationEuler(light.rotation));
+  return scene::inverse(scene::translation(light.position) * scene::rotationEuler(light.rotation));
 }
 
 Mat4 lightMatrix(const scene::Light& light) {
@@ -20,18 +20,18 @@ Mat4 lightMatrix(const scene::Light& light) {
   Mat4 m;
   switch (light.type) {
     case scene::LightType::Point:
-      m = math::scaling({inverseRange, inverseRange, inverseRange});
+      m = scene::scaling({inverseRange, inverseRange, inverseRange});
       break;
     case scene::LightType::Spot:
       // Rows (1/R,0,0,0), (0,1/R,0,0), (0,0,1/R,0), (0,0,2·tan(θ/2)/R,0).
       m.at(0, 0) = inverseRange;
       m.at(1, 1) = inverseRange;
       m.at(2, 2) = inverseRange;
-      m.at(3, 2) = 2 * std::tan(light.spotAngle * math::kPi / 360) * inverseRange;
+      m.at(3, 2) = 2 * std::tan(light.spotAngle * scene::kPi / 360) * inverseRange;
       break;
     case scene::LightType::Directional: {
       const double tile = 1 / light.cookieSize;
-      m = math::translation({0.5, 0.5, 0}) * math::scaling({tile, tile, 1});
+      m = scene::translation({0.5, 0.5, 0}) * scene::scaling({tile, tile, 1});
       break;
     }
   }
@@ -47,19 +47,19 @@ std::optional<LightSource> LightSource::create(const scene::Light& light, Diagno
   if (light.cookie && light.type == scene::LightType::Point) {
     const scene::Cookie& c = *light.cookie;
     if (c.cross) {
-      s.cookieCube_ = loadCubeCross(c.image, diagnostics);
+      s.cookieCube_ = scene::loadCubeCross(c.image, diagnostics);
     } else {
       std::array<std::string, 6> faces;
       for (size_t i = 0; i < faces.size() && i < c.faces.size(); ++i) faces[i] = c.faces[i];
-      s.cookieCube_ = loadCubeFaces(faces, diagnostics);
+      s.cookieCube_ = scene::loadCubeFaces(faces, diagnostics);
     }
     if (!s.cookieCube_) return std::nullopt;
   } else if (light.cookie) {
-    auto image = loadPng(light.cookie->image, diagnostics);
+    auto image = scene::loadPng(light.cookie->image, diagnostics);
     if (!image) return std::nullopt;
-    s.cookie2D_ = flipRows(*image);  // Unity's uv (0, 0) is the picture's bottom-left
+    s.cookie2D_ = scene::flipRows(*image);  // Unity's uv (0, 0) is the picture's bottom-left
   } else if (light.type == scene::LightType::Spot) {
-    s.cookie2D_ = defaultSpotCookie();
+    s.cookie2D_ = scene::defaultSpotCookie();
   }
   return s;
 }
@@ -70,20 +70,20 @@ LightAtPoint LightSource::at(Vec3 p, const Falloff& falloff) const {
     r.direction = -light_.forward();
     if (cookie2D_) {
       const Vec4 c = worldToLight_ * Vec4{p.x, p.y, p.z, 1};
-      r.attenuation = sampleBilinear(*cookie2D_, c.x, c.y, true).w;
+      r.attenuation = scene::sampleBilinear(*cookie2D_, c.x, c.y, true).w;
     }
     return r;
   }
-  r.direction = math::normalize(light_.position - p);
+  r.direction = scene::normalize(light_.position - p);
   const Vec4 c = worldToLight_ * Vec4{p.x, p.y, p.z, 1};
   const double t = c.x * c.x + c.y * c.y + c.z * c.z;
   if (light_.type == scene::LightType::Point) {
     r.attenuation = falloff(t);
-    if (cookieCube_) r.attenuation *= sampleCube(*cookieCube_, {c.x, c.y, c.z}).w;
+    if (cookieCube_) r.attenuation *= scene::sampleCube(*cookieCube_, {c.x, c.y, c.z}).w;
     return r;
   }
   // Spot: a select, so the cookie's infinite coordinate at c.w = 0 never matters.
-  r.attenuation = c.z > 0 ? sampleBilinear(*cookie2D_, c.x / c.w + 0.5, c.y / c.w + 0.5, false).w * falloff(t) : 0;
+  r.attenuation = c.z > 0 ? scene::sampleBilinear(*cookie2D_, c.x / c.w + 0.5, c.y / c.w + 0.5, false).w * falloff(t) : 0;
   return r;
 }
 

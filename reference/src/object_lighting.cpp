@@ -1,25 +1,25 @@
 #include "prism/reference/object_lighting.h"
 
-#include "prism/reference/color_space.h"
+#include "prism/scene/color_space.h"
 #include "prism/reference/falloff.h"
 #include "prism/reference/sky.h"
-#include "prism/runtime/light_assignment.h"
+#include "prism/scene/light_assignment.h"
 
 namespace prism::reference {
 
-math::Vec3 shaderLightColor(const scene::Scene& scene, const scene::Light& light, double weight) {
-  const math::Vec3 c = scene.colorSpace == scene::ColorSpace::Linear ? srgbToLinear(light.color) : light.color;
+scene::Vec3 shaderLightColor(const scene::Scene& scene, const scene::Light& light, double weight) {
+  const scene::Vec3 c = scene.colorSpace == scene::ColorSpace::Linear ? srgbToLinear(light.color) : light.color;
   return c * (light.intensity * weight);
 }
 
-ObjectLightingPlan planObjectLighting(const scene::Scene& scene, math::Vec3 center, math::Vec3 extents,
+ObjectLightingPlan planObjectLighting(const scene::Scene& scene, scene::Vec3 center, scene::Vec3 extents,
                                       const LightingApproximations& approximations) {
   ObjectLightingPlan plan;
   if (scene.ambient.sky) {
     const SkySun sun = skySunOf(scene);
     const scene::ProceduralSky& sky = *scene.ambient.sky;
     const double intensity = scene.ambient.intensity;
-    plan.sh.addEnvironment([&](math::Vec3 d) { return skyRadianceAlong(sky, d, sun) * intensity; },
+    plan.sh.addEnvironment([&](scene::Vec3 d) { return skyRadianceAlong(sky, d, sun) * intensity; },
                            approximations.skySamples);
   } else {
     plan.sh.addUniform(srgbToLinear(scene.ambient.color) * scene.ambient.intensity);
@@ -31,22 +31,22 @@ ObjectLightingPlan planObjectLighting(const scene::Scene& scene, math::Vec3 cent
     return plan;
   }
 
-  const lighting::ObjectLighting roles = lighting::assignLights(scene, center, extents);
+  const scene::ObjectLighting roles = scene::assignLights(scene, center, extents);
   if (roles.mainLight) plan.main = PixelLightRole{roles.mainLight->light, roles.mainLight->weight};
-  for (const lighting::WeightedLight& w : roles.additive) plan.additive.push_back({w.light, w.weight});
-  for (const lighting::WeightedLight& w : roles.vertex) {
+  for (const scene::WeightedLight& w : roles.additive) plan.additive.push_back({w.light, w.weight});
+  for (const scene::WeightedLight& w : roles.vertex) {
     const scene::Light& light = scene.lights[w.light];
     plan.vertex.push_back({light.position, shaderLightColor(scene, light, w.weight), 25 / (light.range * light.range)});
   }
   // An SH light arrives from the bounds centre's view of it, attenuated there, without cookie or cone.
-  for (const lighting::WeightedLight& w : roles.sphericalHarmonics) {
+  for (const scene::WeightedLight& w : roles.sphericalHarmonics) {
     const scene::Light& light = scene.lights[w.light];
-    math::Vec3 toward = -light.forward();
+    scene::Vec3 toward = -light.forward();
     double attenuation = 1;
     if (light.type != scene::LightType::Directional) {
-      const math::Vec3 d = light.position - center;
+      const scene::Vec3 d = light.position - center;
       toward = d;
-      attenuation = exactFalloff(math::dot(d, d) / (light.range * light.range));
+      attenuation = exactFalloff(scene::dot(d, d) / (light.range * light.range));
     }
     plan.sh.addLight(toward, srgbToLinear(light.color) * (light.intensity * attenuation * w.weight));
   }

@@ -7,7 +7,7 @@
 namespace prism::reference {
 namespace {
 
-using math::Vec4;
+using scene::Vec4;
 
 // A vertex of the clipped polygon: its clip position and its weights of the
 // original triangle's vertices (clipping is linear in clip space).
@@ -111,7 +111,7 @@ void rasterizeScreenTriangle(const ScreenVertex (&v)[3], int width, int height, 
 
 }  // namespace
 
-void rasterizeTriangle(const std::array<math::Vec4, 3>& clip, int width, int height, const RasterState& state,
+void rasterizeTriangle(const std::array<scene::Vec4, 3>& clip, int width, int height, const RasterState& state,
                        const std::function<void(const Fragment&)>& emit) {
   std::vector<ClipVertex> polygon = {{clip[0], {1, 0, 0}}, {clip[1], {0, 1, 0}}, {clip[2], {0, 0, 1}}};
   const bool inside = std::all_of(clip.begin(), clip.end(), [](const Vec4& p) { return p.z >= 0 && p.z <= p.w; });

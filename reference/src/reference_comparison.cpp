@@ -4,27 +4,27 @@
 #include <cmath>
 #include <limits>
 
-#include "prism/reference/color_space.h"
+#include "prism/scene/color_space.h"
 
 namespace prism::reference {
 namespace {
 
 double toLinearLight(double value, scene::ColorSpace space) {
-  return space == scene::ColorSpace::Gamma ? srgbToLinear(value) : value;
+  return space == scene::ColorSpace::Gamma ? scene::srgbToLinear(value) : value;
 }
 
 }  // namespace
 
 double outputValue(double v, scene::ColorSpace space) {
   const double clamped = std::clamp(std::isnan(v) ? 0.0 : v, 0.0, 1.0);
-  return space == scene::ColorSpace::Linear ? linearToSrgb(clamped) : clamped;
+  return space == scene::ColorSpace::Linear ? scene::linearToSrgb(clamped) : clamped;
 }
 
-ReferenceComparison compareWithReference(const Image& gpu, const ReferenceImage& reference,
+ReferenceComparison compareWithReference(const scene::Image& gpu, const ReferenceImage& reference,
                                          const ComparisonOptions& options) {
   ReferenceComparison r;
   ComparisonMetrics& m = r.metrics;
-  m.sameSize = isValidImage(gpu) && gpu.width == reference.width && gpu.height == reference.height;
+  m.sameSize = scene::isValidImage(gpu) && gpu.width == reference.width && gpu.height == reference.height;
   if (!m.sameSize) return r;
   r.width = gpu.width;
   r.height = gpu.height;
@@ -35,7 +35,7 @@ ReferenceComparison compareWithReference(const Image& gpu, const ReferenceImage&
   const scene::ColorSpace space = reference.colorSpace;
   for (size_t i = 0; i < m.pixels; ++i) {
     const float* g = &gpu.pixels[i * 4];
-    const math::Vec3 ref = reference.color[i];
+    const scene::Vec3 ref = reference.color[i];
     const double expected[3] = {ref.x, ref.y, ref.z};
     if (!std::isfinite(g[0]) || !std::isfinite(g[1]) || !std::isfinite(g[2])) {
       ++m.nonFinite;
@@ -74,15 +74,15 @@ ReferenceComparison compareWithReference(const Image& gpu, const ReferenceImage&
   return r;
 }
 
-Image displayImage(const Image& target, scene::ColorSpace space) {
-  Image out = target;
+scene::Image displayImage(const scene::Image& target, scene::ColorSpace space) {
+  scene::Image out = target;
   for (size_t i = 0; i < out.pixels.size(); ++i)
     out.pixels[i] = i % 4 == 3 ? 1.0f : static_cast<float>(outputValue(out.pixels[i], space));
   return out;
 }
 
-Image asTargetImage(const ReferenceImage& reference) {
-  Image out = solidImage(reference.width, reference.height, 0, 0, 0, 1);
+scene::Image asTargetImage(const ReferenceImage& reference) {
+  scene::Image out = scene::solidImage(reference.width, reference.height, 0, 0, 0, 1);
   for (size_t i = 0; i < reference.color.size(); ++i) {
     out.pixels[i * 4] = static_cast<float>(reference.color[i].x);
     out.pixels[i * 4 + 1] = static_cast<float>(reference.color[i].y);
@@ -91,10 +91,10 @@ Image asTargetImage(const ReferenceImage& reference) {
   return out;
 }
 
-Image displayImage(const ReferenceImage& reference) { return displayImage(asTargetImage(reference), reference.colorSpace); }
+scene::Image displayImage(const ReferenceImage& reference) { return displayImage(asTargetImage(reference), reference.colorSpace); }
 
-Image errorHeatMap(const ReferenceComparison& comparison, double fullScaleSteps) {
-  Image out = solidImage(std::max(comparison.width, 1), std::max(comparison.height, 1), 0, 0, 0, 1);
+scene::Image errorHeatMap(const ReferenceComparison& comparison, double fullScaleSteps) {
+  scene::Image out = scene::solidImage(std::max(comparison.width, 1), std::max(comparison.height, 1), 0, 0, 0, 1);
   for (size_t i = 0; i < comparison.errorSteps.size(); ++i) {
     float* p = &out.pixels[i * 4];
     const float e = comparison.errorSteps[i];

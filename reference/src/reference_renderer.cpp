@@ -4,20 +4,20 @@
 #include <cmath>
 #include <numeric>
 
-#include "prism/reference/color_space.h"
+#include "prism/scene/color_space.h"
 #include "prism/reference/falloff.h"
 #include "prism/reference/light_source.h"
 #include "prism/reference/object_lighting.h"
 #include "prism/reference/sky.h"
 #include "prism/reference/standard_brdf.h"
-#include "prism/runtime/mesh.h"
+#include "prism/scene/mesh.h"
 
 namespace prism::reference {
 namespace {
 
-using math::Mat4;
-using math::Vec3;
-using math::Vec4;
+using scene::Mat4;
+using scene::Vec3;
+using scene::Vec4;
 
 // What the standard model's vertex program passes on.
 struct VertexOutput {
@@ -26,17 +26,17 @@ struct VertexOutput {
   double u = 0, v = 0;
 };
 
-std::optional<Mesh> meshOf(const scene::Object& object, DiagnosticList& diagnostics) {
+std::optional<scene::Mesh> meshOf(const scene::Object& object, DiagnosticList& diagnostics) {
   const std::string& p = object.mesh.primitive;
-  if (p == "sphere") return makeSphere();
-  if (p == "cube") return makeCube();
-  if (p == "plane") return makePlane();
-  if (p == "quad") return makeQuad();
-  return loadObj(object.mesh.objFile, diagnostics);
+  if (p == "sphere") return scene::makeSphere();
+  if (p == "cube") return scene::makeCube();
+  if (p == "plane") return scene::makePlane();
+  if (p == "quad") return scene::makeQuad();
+  return scene::loadObj(object.mesh.objFile, diagnostics);
 }
 
 // Triangles joined by shared vertices form one smooth surface (union-find).
-std::vector<int32_t> smoothSurfaces(const Mesh& mesh) {
+std::vector<int32_t> smoothSurfaces(const scene::Mesh& mesh) {
   std::vector<size_t> parent(mesh.positions.size());
   std::iota(parent.begin(), parent.end(), 0);
   auto root = [&](size_t i) {
@@ -80,9 +80,9 @@ class ReferenceFrame {
         falloff_(options.lighting.falloffLookup, options.lighting.falloffTableSize),
         gamma_(scene.colorSpace == scene::ColorSpace::Gamma) {
     const scene::Camera& camera = scene.camera;
-    viewProjection_ = math::perspective(camera.fieldOfView, double(scene.width) / scene.height, camera.nearPlane,
+    viewProjection_ = scene::perspective(camera.fieldOfView, double(scene.width) / scene.height, camera.nearPlane,
                                         camera.farPlane) *
-                      math::inverse(math::trs(camera.position, camera.rotation, {1, 1, 1}));
+                      scene::inverse(scene::trs(camera.position, camera.rotation, {1, 1, 1}));
     image_.width = scene.width;
     image_.height = scene.height;
     image_.colorSpace = scene.colorSpace;
@@ -99,7 +99,7 @@ class ReferenceFrame {
     clearBackground();
   }
 
-  void drawObject(size_t index, const Mesh& mesh, const StandardMaterial& material);
+  void drawObject(size_t index, const scene::Mesh& mesh, const StandardMaterial& material);
   ReferenceImage take() { return std::move(image_); }
 
  private:
@@ -130,7 +130,7 @@ void ReferenceFrame::clearBackground() {
   }
   // The sky: the view ray through each pixel centre, from the near to the far plane.
   image_.color.resize(pixels);
-  const Mat4 inverse = math::inverse(viewProjection_);
+  const Mat4 inverse = scene::inverse(viewProjection_);
   const SkySun sun = skySunOf(scene_);
   for (int y = 0; y < image_.height; ++y)
     for (int x = 0; x < image_.width; ++x) {
@@ -138,7 +138,7 @@ void ReferenceFrame::clearBackground() {
       const Vec4 nearPoint = inverse * Vec4{nx, ny, 0, 1}, farPoint = inverse * Vec4{nx, ny, 1, 1};
       const Vec3 a{nearPoint.x / nearPoint.w, nearPoint.y / nearPoint.w, nearPoint.z / nearPoint.w};
       const Vec3 b{farPoint.x / farPoint.w, farPoint.y / farPoint.w, farPoint.z / farPoint.w};
-      const Vec3 radiance = skyRadianceAlong(*scene_.ambient.sky, math::normalize(b - a), sun) * scene_.ambient.intensity;
+      const Vec3 radiance = skyRadianceAlong(*scene_.ambient.sky, scene::normalize(b - a), sun) * scene_.ambient.intensity;
       image_.color[static_cast<size_t>(y) * image_.width + x] = gamma_ ? linearToSrgb(radiance) : radiance;
     }
 }
@@ -156,8 +156,8 @@ void ReferenceFrame::noteCompetitor(size_t p, int32_t object, int32_t surface, d
 
 Vec3 ReferenceFrame::shade(const VertexOutput& in, const StandardMaterial& material, const ObjectLightingPlan& plan,
                            const PixelLightRole* role, bool basePass) const {
-  const Vec3 n = math::normalize(in.normal);
-  const Vec4 texel = sampleBilinear(material.albedo, in.u, in.v, true);
+  const Vec3 n = scene::normalize(in.normal);
+  const Vec4 texel = scene::sampleBilinear(material.albedo, in.u, in.v, true);
   const Vec3 albedo = Vec3{texel.x, texel.y, texel.z} * material.tint;
   const MetallicSurface surface = diffuseAndSpecularFromMetallic(albedo, material.metallic, gamma_);
 
@@ -167,7 +167,7 @@ Vec3 ReferenceFrame::shade(const VertexOutput& in, const StandardMaterial& mater
   b.oneMinusReflectivity = surface.oneMinusReflectivity;
   b.smoothness = material.smoothness;
   b.normal = n;
-  b.view = math::normalize(scene_.camera.position - in.world);
+  b.view = scene::normalize(scene_.camera.position - in.world);
   b.lightDirection = {0, 0, 1};  // no light: colour 0, any direction
   if (role) {
     const scene::Light& light = scene_.lights[role->light];
@@ -175,24 +175,24 @@ Vec3 ReferenceFrame::shade(const VertexOutput& in, const StandardMaterial& mater
     b.lightDirection = at.direction;
     b.lightColor = shaderLightColor(scene_, light, role->weight) * at.attenuation;
   }
-  b.lightNdotL = std::clamp(math::dot(n, b.lightDirection), 0.0, 1.0);
+  b.lightNdotL = std::clamp(scene::dot(n, b.lightDirection), 0.0, 1.0);
   if (basePass) b.indirectDiffuse = (plan.vertex.empty() ? Vec3{} : in.vertexLight) + clamp0(shadeSh9(plan.sh, n, gamma_));
   return brdfPbs(b, gamma_);
 }
 
-void ReferenceFrame::drawObject(size_t index, const Mesh& mesh, const StandardMaterial& material) {
+void ReferenceFrame::drawObject(size_t index, const scene::Mesh& mesh, const StandardMaterial& material) {
   const scene::Object& object = scene_.objects[index];
   const Mat4 world = object.localToWorld();
-  const Mat4 normalMatrix = math::transpose(math::inverse(world));
-  const Bounds bounds = transformBounds(meshBounds(mesh), world);
+  const Mat4 normalMatrix = scene::transpose(scene::inverse(world));
+  const scene::Bounds bounds = transformBounds(meshBounds(mesh), world);
   const ObjectLightingPlan plan = planObjectLighting(scene_, bounds.center, bounds.extents, options_.lighting);
 
   std::vector<VertexOutput> vertices(mesh.positions.size());
   for (size_t i = 0; i < vertices.size(); ++i) {
     VertexOutput& o = vertices[i];
-    o.world = math::transformPoint(world, mesh.positions[i]);
+    o.world = scene::transformPoint(world, mesh.positions[i]);
     o.clip = viewProjection_ * Vec4{o.world.x, o.world.y, o.world.z, 1};
-    o.normal = math::normalize(math::transformDirection(normalMatrix, mesh.normals[i]));
+    o.normal = scene::normalize(scene::transformDirection(normalMatrix, mesh.normals[i]));
     o.u = mesh.uvs[i][0] * material.albedoTiling[0] + material.albedoTiling[2];
     o.v = mesh.uvs[i][1] * material.albedoTiling[1] + material.albedoTiling[3];
     if (!plan.vertex.empty()) o.vertexLight = shadeFourPointLights(plan.vertex, o.world, o.normal);
@@ -255,7 +255,7 @@ std::optional<ReferenceImage> renderReference(const scene::Scene& scene, const s
     slot[i] = static_cast<int>(lights.size());
     lights.push_back(std::move(*source));
   }
-  std::vector<Mesh> meshes;
+  std::vector<scene::Mesh> meshes;
   for (const scene::Object& object : scene.objects) {
     auto mesh = meshOf(object, diagnostics);
     if (!mesh) return std::nullopt;
@@ -264,8 +264,8 @@ std::optional<ReferenceImage> renderReference(const scene::Scene& scene, const s
   // Front to back, as the forward renderer draws (only ties of depth can tell).
   std::vector<double> distance(scene.objects.size());
   for (size_t i = 0; i < scene.objects.size(); ++i) {
-    const Bounds b = transformBounds(meshBounds(meshes[i]), scene.objects[i].localToWorld());
-    distance[i] = math::length(b.center - scene.camera.position);
+    const scene::Bounds b = transformBounds(meshBounds(meshes[i]), scene.objects[i].localToWorld());
+    distance[i] = scene::length(b.center - scene.camera.position);
   }
   std::vector<size_t> order(scene.objects.size());
   std::iota(order.begin(), order.end(), 0);

@@ -2,16 +2,16 @@
 
 #include <cmath>
 
-#include "prism/reference/color_space.h"
+#include "prism/scene/color_space.h"
 
 namespace prism::reference {
 namespace {
 
-using math::Vec3;
+using scene::Vec3;
 
 // Written from docs/SHADERLIB.md apart from runtime/spherical_harmonics.cpp on
 // purpose: the reference must not share the code it checks.
-const double kSqrtPi = std::sqrt(math::kPi);
+const double kSqrtPi = std::sqrt(scene::kPi);
 
 std::array<double, 9> basis(Vec3 d) {
   const double k0 = 1 / (2 * kSqrtPi), k1 = std::sqrt(3.0) / (2 * kSqrtPi), k2 = std::sqrt(15.0) / (2 * kSqrtPi);
@@ -32,16 +32,16 @@ constexpr double kLobe[9] = {1, 2.0 / 3, 2.0 / 3, 2.0 / 3, 0.25, 0.25, 0.25, 0.2
 
 }  // namespace
 
-void ShLighting::addUniform(Vec3 radiance) { projection_[0] = projection_[0] + radiance * (4 * math::kPi * basis({})[0]); }
+void ShLighting::addUniform(Vec3 radiance) { projection_[0] = projection_[0] + radiance * (4 * scene::kPi * basis({})[0]); }
 
 void ShLighting::addLight(Vec3 towardLight, Vec3 color) {
-  const std::array<double, 9> y = basis(math::normalize(towardLight));
-  for (int i = 0; i < 9; ++i) projection_[i] = projection_[i] + color * (math::kPi * y[i]);
+  const std::array<double, 9> y = basis(scene::normalize(towardLight));
+  for (int i = 0; i < 9; ++i) projection_[i] = projection_[i] + color * (scene::kPi * y[i]);
 }
 
 void ShLighting::addEnvironment(const std::function<Vec3(Vec3)>& radiance, int samples) {
-  const double goldenAngle = math::kPi * (3 - std::sqrt(5.0));
-  const double weight = 4 * math::kPi / samples;
+  const double goldenAngle = scene::kPi * (3 - std::sqrt(5.0));
+  const double weight = 4 * scene::kPi / samples;
   for (int s = 0; s < samples; ++s) {
     const double z = 1 - (2 * s + 1.0) / samples;
     const double r = std::sqrt(std::max(0.0, 1 - z * z));

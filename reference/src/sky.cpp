@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "prism/reference/color_space.h"
+#include "prism/scene/color_space.h"
 
 namespace prism::reference {
 
@@ -21,8 +21,8 @@ SkySun skySunOf(const scene::Scene& scene) {
   return sun;
 }
 
-math::Vec3 skyRadianceAlong(const scene::ProceduralSky& sky, math::Vec3 d, const SkySun& sun) {
-  math::Vec3 base;
+scene::Vec3 skyRadianceAlong(const scene::ProceduralSky& sky, scene::Vec3 d, const SkySun& sun) {
+  scene::Vec3 base;
   if (d.y < 0) {
     const double t = std::min(1.0, -4 * d.y);
     base = sky.horizon + (sky.ground - sky.horizon) * t;
@@ -32,7 +32,7 @@ math::Vec3 skyRadianceAlong(const scene::ProceduralSky& sky, math::Vec3 d, const
   }
   double disc = 0;
   if (sky.sunSize > 0) {
-    const double cosine = math::dot(d, sun.direction);
+    const double cosine = scene::dot(d, sun.direction);
     const double angle = std::acos(std::clamp(cosine, -1.0, 1.0));
     const double edge = std::clamp((sky.sunSize - angle) / (0.25 * sky.sunSize), 0.0, 1.0);
     disc = edge * sky.sunIntensity + 0.1 * std::pow(std::max(0.0, cosine), 64);

@@ -6,7 +6,7 @@
 namespace prism::reference {
 namespace {
 
-using math::Vec3;
+using scene::Vec3;
 
 double clamp01(double x) { return std::min(std::max(x, 0.0), 1.0); }
 double pow5(double x) { return x * x * x * x * x; }
@@ -30,11 +30,11 @@ Vec3 brdfPbs(const BrdfInputs& in, bool gammaSpace) {
   const Vec3 n = in.normal, v = in.view, l = in.lightDirection;
   const double p = 1 - in.smoothness;  // perceptual roughness
   const Vec3 sum = l + v;
-  const Vec3 h = sum / std::sqrt(std::max(math::dot(sum, sum), 1e-6));
+  const Vec3 h = sum / std::sqrt(std::max(scene::dot(sum, sum), 1e-6));
   const double nl = clamp01(in.lightNdotL);
-  const double nh = clamp01(math::dot(n, h));
-  const double nv = clamp01(std::abs(math::dot(n, v)));
-  const double lh = clamp01(math::dot(l, h));
+  const double nh = clamp01(scene::dot(n, h));
+  const double nv = clamp01(std::abs(scene::dot(n, v)));
+  const double lh = clamp01(scene::dot(l, h));
 
   // Disney diffuse.
   const double fd90 = 0.5 + 2 * lh * lh * p;
@@ -46,8 +46,8 @@ Vec3 brdfPbs(const BrdfInputs& in, bool gammaSpace) {
   const double lambdaL = nv * (nl * (1 - a) + a);
   const double visibility = 0.5 / (lambdaV + lambdaL + 1e-5);
   const double dd = nh * nh * (a * a - 1) + 1;
-  const double distribution = (1 / math::kPi) * (a * a) / (dd * dd + 1e-7);
-  double specularTerm = visibility * distribution * math::kPi;
+  const double distribution = (1 / scene::kPi) * (a * a) / (dd * dd + 1e-7);
+  double specularTerm = visibility * distribution * scene::kPi;
   if (gammaSpace) specularTerm = std::sqrt(std::max(1e-4, specularTerm));
   specularTerm = std::max(0.0, specularTerm * nl);
 

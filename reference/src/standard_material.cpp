@@ -1,6 +1,6 @@
 #include "prism/reference/standard_material.h"
 
-#include "prism/reference/color_space.h"
+#include "prism/scene/color_space.h"
 
 namespace prism::reference {
 namespace {
@@ -21,8 +21,8 @@ std::optional<std::vector<double>> numberValue(const scene::Scene& scene, const 
   if (auto given = material.numbers.find(name); given != material.numbers.end()) value = given->second;
   if (!value || !p || scene.colorSpace != scene::ColorSpace::Linear) return value;
   if (p->type == "Color" && !p->hdr)
-    for (size_t i = 0; i < 3 && i < value->size(); ++i) (*value)[i] = srgbToLinear((*value)[i]);
-  if (p->gamma && value->size() == 1) (*value)[0] = srgbToLinear((*value)[0]);
+    for (size_t i = 0; i < 3 && i < value->size(); ++i) (*value)[i] = scene::srgbToLinear((*value)[i]);
+  if (p->gamma && value->size() == 1) (*value)[0] = scene::srgbToLinear((*value)[0]);
   return value;
 }
 
@@ -46,19 +46,19 @@ std::optional<StandardMaterial> resolveStandardMaterial(const scene::Scene& scen
   std::string texture = "white";
   if (const PropertyDeclaration* p = find(declared, "_MainTex")) texture = p->texture.empty() ? "gray" : p->texture;
   if (auto given = material.textures.find("_MainTex"); given != material.textures.end()) texture = given->second;
-  std::optional<Image> image;
+  std::optional<scene::Image> image;
   const bool file = texture.find('.') != std::string::npos;
   if (file) {
-    image = loadPng(texture, diagnostics);
+    image = scene::loadPng(texture, diagnostics);
     if (!image) return std::nullopt;
-    image = flipRows(*image);  // Unity's uv (0, 0) is the picture's bottom-left
+    image = scene::flipRows(*image);  // Unity's uv (0, 0) is the picture's bottom-left
   } else {
-    image = defaultTexture(texture);
-    if (!image) image = defaultTexture("gray");
+    image = scene::defaultTexture(texture);
+    if (!image) image = scene::defaultTexture("gray");
   }
   if (linear && texture != "bump")
     for (size_t i = 0; i < image->pixels.size(); ++i)
-      if (i % 4 != 3) image->pixels[i] = static_cast<float>(srgbToLinear(image->pixels[i]));
+      if (i % 4 != 3) image->pixels[i] = static_cast<float>(scene::srgbToLinear(image->pixels[i]));
   m.albedo = std::move(*image);
   return m;
 }

@@ -5,12 +5,12 @@
 
 namespace prism::reference {
 
-math::Vec3 shadeFourPointLights(const std::vector<VertexLight>& lights, math::Vec3 position, math::Vec3 normal) {
-  math::Vec3 sum;
+scene::Vec3 shadeFourPointLights(const std::vector<VertexLight>& lights, scene::Vec3 position, scene::Vec3 normal) {
+  scene::Vec3 sum;
   for (size_t k = 0; k < lights.size() && k < 4; ++k) {
-    const math::Vec3 toLight = lights[k].position - position;
-    const double squared = std::max(math::dot(toLight, toLight), 1e-6);
-    const double cosine = std::max(0.0, math::dot(normal, toLight) / std::sqrt(squared));
+    const scene::Vec3 toLight = lights[k].position - position;
+    const double squared = std::max(scene::dot(toLight, toLight), 1e-6);
+    const double cosine = std::max(0.0, scene::dot(normal, toLight) / std::sqrt(squared));
     sum = sum + lights[k].color * (cosine / (1 + squared * lights[k].attenuation));
   }
   return sum;

@@ -5,16 +5,17 @@
 #include <limits>
 #include <set>
 
-#include "prism/runtime/image.h"
-#include "prism/runtime/procedural_sky.h"
-#include "prism/runtime/spherical_harmonics.h"
+#include "prism/scene/color_space.h"
+#include "prism/scene/image.h"
+#include "prism/scene/procedural_sky.h"
+#include "prism/scene/spherical_harmonics.h"
 
 namespace prism::runtime {
 namespace {
 
-using math::Mat4;
-using math::Vec3;
-using math::Vec4;
+using scene::Mat4;
+using scene::Vec3;
+using scene::Vec4;
 using nlohmann::json;
 
 constexpr size_t kBatchVertexLimit = 300;
@@ -27,7 +28,7 @@ const char* const kCompareFunctions[] = {"Always", "Never", "Less", "Equal", "LE
                                          "GEqual", "Always"};
 const char* const kCullModes[] = {"Off", "Front", "Back"};
 
-Vec3 linearColor(Vec3 c) { return {gammaToLinear(c.x), gammaToLinear(c.y), gammaToLinear(c.z)}; }
+Vec3 linearColor(Vec3 c) { return {scene::srgbToLinear(c.x), scene::srgbToLinear(c.y), scene::srgbToLinear(c.z)}; }
 
 // A light's colour as the shader's light uniforms take it: in the scene's colour space.
 Vec3 lightColor(const scene::Scene& s, const scene::Light& light, double weight) {
@@ -77,8 +78,8 @@ ResolvedMaterial resolveMaterial(const scene::Scene& s, const scene::Material& m
     if (auto given = m.numbers.find(name); given != m.numbers.end()) value = given->second;
     while ((type == "Color" || type == "Vector") && value.size() < 4) value.push_back(value.size() == 3 ? 1 : 0);
     if (linear && type == "Color" && !hasAttribute(p, "HDR"))
-      for (size_t i = 0; i < 3 && i < value.size(); ++i) value[i] = gammaToLinear(value[i]);
-    if (linear && hasAttribute(p, "Gamma") && value.size() == 1) value[0] = gammaToLinear(value[0]);
+      for (size_t i = 0; i < 3 && i < value.size(); ++i) value[i] = scene::srgbToLinear(value[i]);
+    if (linear && hasAttribute(p, "Gamma") && value.size() == 1) value[0] = scene::srgbToLinear(value[0]);
     r.numbers[name] = value;
   }
   // Numbers the shader does not declare as properties (e.g. _MainTex_ST) still reach it.
@@ -135,7 +136,7 @@ PipelineState resolveState(const json& state, const ResolvedMaterial& material) 
 }
 
 Mat4 rigidWorldToLight(const scene::Light& light) {
-  return math::inverse(math::trs(light.position, light.rotation, {1, 1, 1}));
+  return scene::inverse(scene::trs(light.position, light.rotation, {1, 1, 1}));
 }
 
 // Uniforms are floats: a value beyond float's range would arrive as Inf (and a
@@ -149,24 +150,24 @@ Mat4 worldToLight(const scene::Light& light) {
   const Mat4 l = rigidWorldToLight(light);
   const double r = finiteInFloat(1 / std::max(light.range, std::numeric_limits<double>::min()));
   switch (light.type) {
-    case scene::LightType::Point: return math::scaling({r, r, r}) * l;
+    case scene::LightType::Point: return scene::scaling({r, r, r}) * l;
     case scene::LightType::Spot: {
       Mat4 p;
       p.at(0, 0) = r;
       p.at(1, 1) = r;
       p.at(2, 2) = r;
-      p.at(3, 2) = finiteInFloat(2 * std::tan(light.spotAngle * math::kPi / 360) * r);
+      p.at(3, 2) = finiteInFloat(2 * std::tan(light.spotAngle * scene::kPi / 360) * r);
       return p * l;
     }
     case scene::LightType::Directional: {
       const double s = 1 / light.cookieSize;
-      return math::translation({0.5, 0.5, 0}) * math::scaling({s, s, 1}) * l;
+      return scene::translation({0.5, 0.5, 0}) * scene::scaling({s, s, 1}) * l;
     }
   }
   return l;
 }
 
-void setLightUniforms(const scene::Scene& s, const lighting::WeightedLight* weighted, PlannedDraw& draw) {
+void setLightUniforms(const scene::Scene& s, const scene::WeightedLight* weighted, PlannedDraw& draw) {
   if (!weighted) {
     draw.values["_WorldSpaceLightPos0"] = {0, 0, 1, 0};
     draw.values["_LightColor0"] = {0, 0, 0, 0};
@@ -201,7 +202,7 @@ void setLightUniforms(const scene::Scene& s, const lighting::WeightedLight* weig
   }
 }
 
-void setVertexLights(const scene::Scene& s, const std::vector<lighting::WeightedLight>& vertex, PlannedDraw& draw) {
+void setVertexLights(const scene::Scene& s, const std::vector<scene::WeightedLight>& vertex, PlannedDraw& draw) {
   std::vector<double> x(4, 0), y(4, 0), z(4, 0), atten(4, 0), colors(8 * 4, 0);
   for (size_t i = 0; i < vertex.size() && i < 4; ++i) {
     const scene::Light& light = s.lights[vertex[i].light];
@@ -219,33 +220,33 @@ void setVertexLights(const scene::Scene& s, const std::vector<lighting::Weighted
   draw.values["unity_LightColor"] = colors;
 }
 
-lighting::Sh9 objectSh(const scene::Scene& s, const lighting::ObjectLighting& lit, Vec3 center) {
-  lighting::Sh9 sh{};
+scene::Sh9 objectSh(const scene::Scene& s, const scene::ObjectLighting& lit, Vec3 center) {
+  scene::Sh9 sh{};
   if (s.ambient.sky) {
     Vec3 sunDirection, sunColor;
     skySun(s, sunDirection, sunColor);
     const scene::ProceduralSky& sky = *s.ambient.sky;
-    lighting::addEnvironment(sh, [&](Vec3 d) { return skyRadiance(sky, d, sunDirection, sunColor) * s.ambient.intensity; },
+    scene::addEnvironment(sh, [&](Vec3 d) { return skyRadiance(sky, d, sunDirection, sunColor) * s.ambient.intensity; },
                              2048);
   } else {
-    lighting::addAmbient(sh, linearColor(s.ambient.color) * s.ambient.intensity);
+    scene::addAmbient(sh, linearColor(s.ambient.color) * s.ambient.intensity);
   }
-  for (const lighting::WeightedLight& w : lit.sphericalHarmonics) {
+  for (const scene::WeightedLight& w : lit.sphericalHarmonics) {
     const scene::Light& light = s.lights[w.light];
     Vec3 toward = -light.forward();
     double attenuation = 1;
     if (light.type != scene::LightType::Directional) {
       const Vec3 d = light.position - center;
-      toward = math::normalize(d);
-      attenuation = falloff(math::dot(d, d) / (light.range * light.range));
+      toward = scene::normalize(d);
+      attenuation = scene::falloff(scene::dot(d, d) / (light.range * light.range));
     }
-    lighting::addDirectionalLight(sh, toward, linearColor(light.color) * (light.intensity * attenuation * w.weight));
+    scene::addDirectionalLight(sh, toward, linearColor(light.color) * (light.intensity * attenuation * w.weight));
   }
   return sh;
 }
 
-void setSh(const lighting::Sh9& sh, PlannedDraw& draw) {
-  const lighting::PackedSh p = lighting::packSh(sh);
+void setSh(const scene::Sh9& sh, PlannedDraw& draw) {
+  const scene::PackedSh p = scene::packSh(sh);
   draw.values["unity_SHAr"] = vec(p.shAr);
   draw.values["unity_SHAg"] = vec(p.shAg);
   draw.values["unity_SHAb"] = vec(p.shAb);
@@ -259,12 +260,12 @@ bool sameMaterial(const scene::Material& a, const scene::Material& b) {
   return a.shader == b.shader && a.numbers == b.numbers && a.textures == b.textures && a.keywords == b.keywords;
 }
 
-std::optional<Mesh> objectMesh(const scene::MeshRef& mesh, DiagnosticList& diagnostics) {
-  if (mesh.primitive == "sphere") return makeSphere();
-  if (mesh.primitive == "cube") return makeCube();
-  if (mesh.primitive == "plane") return makePlane();
-  if (mesh.primitive == "quad") return makeQuad();
-  return loadObj(mesh.objFile, diagnostics);
+std::optional<scene::Mesh> objectMesh(const scene::MeshRef& mesh, DiagnosticList& diagnostics) {
+  if (mesh.primitive == "sphere") return scene::makeSphere();
+  if (mesh.primitive == "cube") return scene::makeCube();
+  if (mesh.primitive == "plane") return scene::makePlane();
+  if (mesh.primitive == "quad") return scene::makeQuad();
+  return scene::loadObj(mesh.objFile, diagnostics);
 }
 
 }  // namespace
@@ -272,24 +273,22 @@ std::optional<Mesh> objectMesh(const scene::MeshRef& mesh, DiagnosticList& diagn
 std::optional<SceneMeshes> loadSceneMeshes(const scene::Scene& s, DiagnosticList& diagnostics) {
   SceneMeshes out;
   for (const scene::Object& object : s.objects) {
-    std::optional<Mesh> mesh = objectMesh(object.mesh, diagnostics);
+    std::optional<scene::Mesh> mesh = objectMesh(object.mesh, diagnostics);
     if (!mesh) return std::nullopt;
-    const Bounds b = meshBounds(*mesh);
+    const scene::Bounds b = meshBounds(*mesh);
     out.infos.push_back({mesh->positions.size(), b.center, b.extents});
     out.meshes.push_back(std::move(*mesh));
   }
   return out;
 }
 
-double gammaToLinear(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
-double linearToGamma(double v) { return v <= 0.0031308 ? v * 12.92 : 1.055 * std::pow(v, 1 / 2.4) - 0.055; }
 
 std::optional<FramePlan> planFrame(const scene::Scene& s, const std::vector<MeshInfo>& meshes, ShaderCache& shaders,
                                    const PlanOptions& options, DiagnosticList& diagnostics) {
   FramePlan plan;
   const scene::Camera& camera = s.camera;
-  plan.view = math::inverse(math::trs(camera.position, camera.rotation, {1, 1, 1}));
-  plan.projection = math::perspective(camera.fieldOfView, double(s.width) / s.height, camera.nearPlane, camera.farPlane);
+  plan.view = scene::inverse(scene::trs(camera.position, camera.rotation, {1, 1, 1}));
+  plan.projection = scene::perspective(camera.fieldOfView, double(s.width) / s.height, camera.nearPlane, camera.farPlane);
   const Mat4 viewProjection = plan.projection * plan.view;
   const int errorsBefore = diagnostics.errorCount();
   std::set<std::string> reportedMissing;
@@ -298,11 +297,11 @@ std::optional<FramePlan> planFrame(const scene::Scene& s, const std::vector<Mesh
   std::vector<size_t> materialGroup(s.objects.size());
   std::vector<double> distance(s.objects.size());
   for (size_t i = 0; i < s.objects.size(); ++i) {
-    const Bounds b = transformBounds({meshes[i].center, meshes[i].extents}, s.objects[i].localToWorld());
+    const scene::Bounds b = transformBounds({meshes[i].center, meshes[i].extents}, s.objects[i].localToWorld());
     plan.boundsCenter.push_back(b.center);
     plan.boundsExtents.push_back(b.extents);
-    plan.lighting.push_back(lighting::assignLights(s, b.center, b.extents));
-    distance[i] = math::length(b.center - camera.position);
+    plan.lighting.push_back(scene::assignLights(s, b.center, b.extents));
+    distance[i] = scene::length(b.center - camera.position);
     materialGroup[i] = i;
     for (size_t j = 0; j < i; ++j)
       if (sameMaterial(s.objects[i].material, s.objects[j].material)) {
@@ -322,7 +321,7 @@ std::optional<FramePlan> planFrame(const scene::Scene& s, const std::vector<Mesh
 
   for (size_t objectIndex : order) {
     const scene::Object& object = s.objects[objectIndex];
-    const lighting::ObjectLighting& lit = plan.lighting[objectIndex];
+    const scene::ObjectLighting& lit = plan.lighting[objectIndex];
     plan.lights.pixel += (lit.mainLight ? 1 : 0) + lit.additive.size();
     plan.lights.vertex += lit.vertex.size();
     plan.lights.sphericalHarmonics += lit.sphericalHarmonics.size();
@@ -368,7 +367,7 @@ std::optional<FramePlan> planFrame(const scene::Scene& s, const std::vector<Mesh
       draw.textures = material.textures;
       const Mat4 world = object.localToWorld();
       draw.matrices["unity_ObjectToWorld"] = world;
-      draw.matrices["unity_WorldToObject"] = math::inverse(world);
+      draw.matrices["unity_WorldToObject"] = scene::inverse(world);
       draw.matrices["unity_MatrixVP"] = viewProjection;
       draw.values["_WorldSpaceCameraPos"] = {camera.position.x, camera.position.y, camera.position.z};
       return draw;
@@ -414,15 +413,15 @@ std::optional<FramePlan> planFrame(const scene::Scene& s, const std::vector<Mesh
 
     const LoadedPass* add = shader->passWithLightMode("ForwardAdd");
     if (!add) continue;
-    for (const lighting::WeightedLight& light : lit.additive) {
+    for (const scene::WeightedLight& light : lit.additive) {
       std::vector<std::string> keywords = object.material.keywords;
-      keywords.push_back(lighting::lightKeyword(s.lights[light.light]));
+      keywords.push_back(scene::lightKeyword(s.lights[light.light]));
       auto addDraw = makeDraw(*add, keywords);
       if (!addDraw) continue;
       addDraw->light = light;
       setLightUniforms(s, &light, *addDraw);
       setVertexLights(s, {}, *addDraw);
-      setSh(lighting::Sh9{}, *addDraw);
+      setSh(scene::Sh9{}, *addDraw);
       plan.draws.push_back(std::move(*addDraw));
     }
   }

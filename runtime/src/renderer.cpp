@@ -10,8 +10,9 @@
 
 #include "prism/compiler/glslang_frontend.h"
 #include "prism/runtime/gpu_resources.h"
-#include "prism/runtime/procedural_sky.h"
-#include "prism/runtime/mesh.h"
+#include "prism/scene/color_space.h"
+#include "prism/scene/procedural_sky.h"
+#include "prism/scene/mesh.h"
 #include "prism/runtime/render_target.h"
 #include "prism/runtime/uniform_writer.h"
 #include "sky_shader.h"
@@ -19,8 +20,8 @@
 namespace prism::runtime {
 namespace {
 
-using math::Mat4;
-using math::Vec3;
+using scene::Mat4;
+using scene::Vec3;
 
 // Interleaved vertex: position, normal, uv, colour, tangent.
 constexpr uint32_t kVertexFloats = 16;
@@ -40,16 +41,16 @@ std::optional<AttributeSlot> attributeFor(const std::string& semantic) {
   return std::nullopt;
 }
 
-std::vector<float> vertexData(const Mesh& mesh, const Mat4* toWorld) {
+std::vector<float> vertexData(const scene::Mesh& mesh, const Mat4* toWorld) {
   std::vector<float> out;
   out.reserve(mesh.positions.size() * kVertexFloats);
-  const Mat4 normalMatrix = toWorld ? math::transpose(math::inverse(*toWorld)) : Mat4::identity();
+  const Mat4 normalMatrix = toWorld ? scene::transpose(scene::inverse(*toWorld)) : Mat4::identity();
   for (size_t i = 0; i < mesh.positions.size(); ++i) {
     Vec3 p = mesh.positions[i];
     Vec3 n = i < mesh.normals.size() ? mesh.normals[i] : Vec3{0, 1, 0};
     if (toWorld) {
-      p = math::transformPoint(*toWorld, p);
-      n = math::normalize(math::transformDirection(normalMatrix, n));
+      p = scene::transformPoint(*toWorld, p);
+      n = scene::normalize(scene::transformDirection(normalMatrix, n));
     }
     const auto uv = i < mesh.uvs.size() ? mesh.uvs[i] : std::array<double, 2>{0, 0};
     const float v[kVertexFloats] = {float(p.x), float(p.y), float(p.z), float(n.x), float(n.y), float(n.z),
@@ -157,13 +158,13 @@ struct VariantPipeline {
 
 class Frame {
  public:
-  Frame(vk::Context& context, const scene::Scene& scene, const FramePlan& plan, const std::vector<Mesh>& meshes,
+  Frame(vk::Context& context, const scene::Scene& scene, const FramePlan& plan, const std::vector<scene::Mesh>& meshes,
         const RenderOptions& options, DiagnosticList& diagnostics)
       : context_(context), scene_(scene), plan_(plan), meshes_(meshes), diagnostics_(diagnostics),
         falloffTableSize_(std::max(options.falloffTableSize, 1)), falloffPrecision_(options.falloffPrecision) {}
 
   void prepare(vk::ColorFormat format);
-  Image draw(size_t drawCount);
+  scene::Image draw(size_t drawCount);
   size_t pipelinesBound() const { return pipelinesBound_; }
 
  private:
@@ -177,10 +178,10 @@ class Frame {
   vk::Context& context_;
   const scene::Scene& scene_;
   const FramePlan& plan_;
-  const std::vector<Mesh>& meshes_;
+  const std::vector<scene::Mesh>& meshes_;
   DiagnosticList& diagnostics_;
   int falloffTableSize_;
-  TexelPrecision falloffPrecision_;
+  scene::TexelPrecision falloffPrecision_;
   std::unique_ptr<vk::RenderTarget> target_;
   std::map<std::string, VariantPipeline> variants_;
   std::map<std::string, GpuTexture> textures_;
@@ -371,9 +372,9 @@ VkPipeline Frame::pipelineFor(const PlannedDraw& draw, VariantPipeline& variant,
   return pipeline;
 }
 
-Image toLinear(Image image) {
+scene::Image toLinear(scene::Image image) {
   for (size_t i = 0; i < image.pixels.size(); ++i)
-    if (i % 4 != 3) image.pixels[i] = static_cast<float>(gammaToLinear(image.pixels[i]));
+    if (i % 4 != 3) image.pixels[i] = static_cast<float>(scene::srgbToLinear(image.pixels[i]));
   return image;
 }
 
@@ -382,52 +383,52 @@ GpuTexture& Frame::texture(const TextureSource& source) {
                           std::to_string(source.light) + (source.repeat ? "r" : "c");
   if (auto it = textures_.find(key); it != textures_.end()) return it->second;
   const bool linearScene = scene_.colorSpace == scene::ColorSpace::Linear;
-  std::vector<Image> layers;
+  std::vector<scene::Image> layers;
   DiagnosticList& d = diagnostics_;
   auto fail = [&](const std::string& why) -> GpuTexture& { throw vk::Error(why); };
   switch (source.kind) {
     case TextureSource::Kind::Default: {
-      auto image = defaultTexture(source.name);
+      auto image = scene::defaultTexture(source.name);
       if (!image) return fail("unknown default texture '" + source.name + "'");
       // Colour defaults are sRGB values, like textures imported as colour.
       layers.push_back(linearScene && source.name != "bump" ? toLinear(*image) : *image);
       break;
     }
     case TextureSource::Kind::File: {
-      auto image = loadPng(source.name, d);
+      auto image = scene::loadPng(source.name, d);
       if (!image) return fail("cannot load texture '" + source.name + "'");
       // Unity's uv (0, 0) is the bottom-left of the picture; Vulkan's v = 0 is its first row.
-      layers.push_back(flipRows(linearScene ? toLinear(*image) : *image));
+      layers.push_back(scene::flipRows(linearScene ? toLinear(*image) : *image));
       break;
     }
     case TextureSource::Kind::Falloff:
-      layers.push_back(withPrecision(falloffTable(falloffTableSize_), falloffPrecision_));
+      layers.push_back(scene::withPrecision(scene::falloffTable(falloffTableSize_), falloffPrecision_));
       break;
-    case TextureSource::Kind::DefaultSpotCookie: layers.push_back(defaultSpotCookie()); break;
+    case TextureSource::Kind::DefaultSpotCookie: layers.push_back(scene::defaultSpotCookie()); break;
     case TextureSource::Kind::LightCookie2D: {
-      auto image = loadPng(source.name, d);
+      auto image = scene::loadPng(source.name, d);
       if (!image) return fail("cannot load cookie '" + source.name + "'");
-      layers.push_back(flipRows(*image));
+      layers.push_back(scene::flipRows(*image));
       break;
     }
     case TextureSource::Kind::LightCookieCube: {
       const scene::Cookie& cookie = *scene_.lights[source.light].cookie;
-      std::optional<CubeImage> cube;
+      std::optional<scene::CubeImage> cube;
       if (cookie.cross) {
-        cube = loadCubeCross(cookie.image, d);
+        cube = scene::loadCubeCross(cookie.image, d);
       } else {
         std::array<std::string, 6> faces;
         for (size_t i = 0; i < 6 && i < cookie.faces.size(); ++i) faces[i] = cookie.faces[i];
-        cube = loadCubeFaces(faces, d);
+        cube = scene::loadCubeFaces(faces, d);
       }
       if (!cube) return fail("cannot load the cube cookie of light '" + scene_.lights[source.light].name + "'");
-      for (const Image& face : cube->faces) layers.push_back(face);
+      for (const scene::Image& face : cube->faces) layers.push_back(face);
       break;
     }
   }
-  const Image& first = layers.front();
+  const scene::Image& first = layers.front();
   std::vector<float> texels;
-  for (const Image& layer : layers) texels.insert(texels.end(), layer.pixels.begin(), layer.pixels.end());
+  for (const scene::Image& layer : layers) texels.insert(texels.end(), layer.pixels.begin(), layer.pixels.end());
   GpuTexture& gpu = textures_[key];
   gpu.texture = std::make_unique<vk::Texture>(context_, first.width, first.height, VK_FORMAT_R32G32B32A32_SFLOAT,
                                               layers.size() == 6 ? vk::TextureType::Cube : vk::TextureType::Texture2D);
@@ -445,7 +446,7 @@ GpuMesh& Frame::meshFor(const PlannedDraw& draw, size_t drawIndex) {
   std::vector<float> vertices;
   std::vector<uint32_t> indices;
   for (size_t object : draw.objects) {
-    const Mesh& mesh = meshes_[object];
+    const scene::Mesh& mesh = meshes_[object];
     const Mat4 world = scene_.objects[object].localToWorld();
     const uint32_t base = static_cast<uint32_t>(vertices.size() / kVertexFloats);
     const std::vector<float> v = vertexData(mesh, batched ? &world : nullptr);
@@ -597,7 +598,7 @@ void Frame::prepareSky() {
   VkDeviceSize size = 16;
   for (const UniformBuffer& block : sky.reflection[1].uniformBuffers) {
     UniformWriter writer(block);
-    writer.setMatrix("_InverseViewProjection", math::inverse(plan_.projection * plan_.view));
+    writer.setMatrix("_InverseViewProjection", scene::inverse(plan_.projection * plan_.view));
     auto linear = [&](Vec3 c) { return std::vector<double>{c.x, c.y, c.z}; };
     writer.set("_SkyZenith", linear(s.zenith));
     writer.set("_SkyHorizon", linear(s.horizon));
@@ -641,12 +642,12 @@ void Frame::prepareSky() {
   p.pipelines.clear();
 }
 
-Image Frame::draw(size_t drawCount) {
-  const math::Vec4 bg = scene_.camera.background;
+scene::Image Frame::draw(size_t drawCount) {
+  const scene::Vec4 bg = scene_.camera.background;
   const bool linearTarget = scene_.colorSpace == scene::ColorSpace::Linear;
   const std::array<float, 4> clear = {
-      float(linearTarget ? gammaToLinear(bg.x) : bg.x), float(linearTarget ? gammaToLinear(bg.y) : bg.y),
-      float(linearTarget ? gammaToLinear(bg.z) : bg.z), float(bg.w)};
+      float(linearTarget ? scene::srgbToLinear(bg.x) : bg.x), float(linearTarget ? scene::srgbToLinear(bg.y) : bg.y),
+      float(linearTarget ? scene::srgbToLinear(bg.z) : bg.z), float(bg.w)};
   pipelinesBound_ = 0;
   context_.submitAndWait([&](VkCommandBuffer cmd) {
     target_->begin(cmd, clear);
@@ -674,7 +675,7 @@ Image Frame::draw(size_t drawCount) {
     target_->end(cmd);
   });
   const vk::Pixels pixels = target_->readback();
-  Image image;
+  scene::Image image;
   image.width = static_cast<int>(pixels.width);
   image.height = static_cast<int>(pixels.height);
   if (!pixels.rgba32f.empty()) {
@@ -698,7 +699,7 @@ std::optional<RenderResult> renderScene(const scene::Scene& scene, const RenderO
                                         DiagnosticList& diagnostics) {
   std::optional<SceneMeshes> sceneMeshes = loadSceneMeshes(scene, diagnostics);
   if (!sceneMeshes) return std::nullopt;
-  const std::vector<Mesh>& meshes = sceneMeshes->meshes;
+  const std::vector<scene::Mesh>& meshes = sceneMeshes->meshes;
   CompileOptions compile = options.compile;
   compile.colorSpace = scene.colorSpace == scene::ColorSpace::Linear ? ColorSpace::Linear : ColorSpace::Gamma;
   compile.noteDescriptorLayouts = false;

@@ -49,7 +49,7 @@ bool UniformWriter::set(const std::string& name, const std::vector<double>& valu
   return true;
 }
 
-bool UniformWriter::setMatrix(const std::string& name, const math::Mat4& matrix) {
+bool UniformWriter::setMatrix(const std::string& name, const scene::Mat4& matrix) {
   const BufferMember* m = find(name);
   if (!m || m->matrixStride == 0) return false;
   // In SPIR-V, RowMajor stores each row of the SPIR-V matrix contiguously; for

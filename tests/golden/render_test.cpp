@@ -33,7 +33,7 @@ TEST_P(Render, MatchesGoldenImageAndStatistics) {
   EXPECT_EQ(stats["validationMessages"], nlohmann::json::array());
   stats.erase("device");  // the statistics must not depend on the machine
   prism::DiagnosticList diagnostics;
-  auto actual = prism::loadPng(out, diagnostics);
+  auto actual = prism::scene::loadPng(out, diagnostics);
   ASSERT_TRUE(actual);
   if (prism::test::blessing()) {
     fs::copy_file(out, full + ".expected.png", fs::copy_options::overwrite_existing);
@@ -41,7 +41,7 @@ TEST_P(Render, MatchesGoldenImageAndStatistics) {
     return;
   }
   EXPECT_EQ(stats, nlohmann::json::parse(prism::test::readFileOrEmpty(full + ".expected.stats.json")));
-  auto expected = prism::loadPng(full + ".expected.png", diagnostics);
+  auto expected = prism::scene::loadPng(full + ".expected.png", diagnostics);
   ASSERT_TRUE(expected);
   const prism::test::GoldenMatch match = prism::test::matchGoldenImage(*actual, *expected);
   EXPECT_TRUE(match.matches) << match.summary;

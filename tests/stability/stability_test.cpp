@@ -31,7 +31,7 @@ namespace fs = std::filesystem;
 namespace prism::test {
 namespace {
 
-using math::Vec3;
+using scene::Vec3;
 
 const std::string kTutorial = std::string(PRISM_SOURCE_DIR) + "/examples/tutorial/My First Lighting Shader.shader";
 const std::string kFixtures = std::string(PRISM_SOURCE_DIR) + "/tests/fixtures/stability/";
@@ -75,7 +75,7 @@ fs::path scratch(const std::string& name) {
 }
 
 struct Frame {
-  Image gpu;
+  scene::Image gpu;
   reference::ReferenceImage ref;
   reference::ComparisonMetrics metrics;
   std::vector<std::string> problems;  // render errors and validation messages
@@ -124,7 +124,7 @@ class Sweep {
     std::vector<reference::StandardMaterial> materials;
     for (const scene::Object& o : s.objects) {
       reference::StandardMaterial m;
-      m.albedo = *defaultTexture("white");
+      m.albedo = *scene::defaultTexture("white");
       m.metallic = o.material.numbers.at("_Metallic")[0];
       m.smoothness = o.material.numbers.at("_Smoothness")[0];
       materials.push_back(m);

@@ -12,8 +12,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   prism::DiagnosticList diagnostics;
-  auto actual = prism::loadPng(argv[1], diagnostics);
-  auto golden = prism::loadPng(argv[2], diagnostics);
+  auto actual = prism::scene::loadPng(argv[1], diagnostics);
+  auto golden = prism::scene::loadPng(argv[2], diagnostics);
   for (const prism::Diagnostic& d : diagnostics) std::cerr << prism::formatDiagnostic(d) << '\n';
   if (!actual || !golden) return 1;
   const prism::test::GoldenMatch match = prism::test::matchGoldenImage(*actual, *golden);

@@ -1,11 +1,11 @@
 #include "golden_image.h"
 
-#include "prism/runtime/image_compare.h"
+#include "prism/scene/image_compare.h"
 
 namespace prism::test {
 
-GoldenMatch matchGoldenImage(const Image& actual, const Image& golden) {
-  const ImageComparison c = compareImages(actual, golden, 3.0 / 255, 1);
+GoldenMatch matchGoldenImage(const scene::Image& actual, const scene::Image& golden) {
+  const scene::ImageComparison c = compareImages(actual, golden, 3.0 / 255, 1);
   if (!c.sameSize) return {false, "the image and its golden differ in size"};
   return {c.mismatched <= c.pixels / 1000,
           std::to_string(c.mismatched) + " of " + std::to_string(c.pixels) + " pixels differ; max error " +

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "prism/runtime/image.h"
+#include "prism/scene/image.h"
 
 namespace prism::test {
 
@@ -15,6 +15,6 @@ struct GoldenMatch {
   std::string summary;  // sizes, or the mismatch count and error statistics
 };
 
-GoldenMatch matchGoldenImage(const Image& actual, const Image& golden);
+GoldenMatch matchGoldenImage(const scene::Image& actual, const scene::Image& golden);
 
 }  // namespace prism::test

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "prism/compiler/atomic_file.h"
+#include "prism/io/atomic_file.h"
 #include "prism/compiler/compile_pipeline.h"
 #include "prism/compiler/content_hash.h"
 #include "run_command.h"

@@ -3,14 +3,14 @@
 
 #include <gtest/gtest.h>
 
-#include "prism/runtime/image.h"
-#include "prism/runtime/light_assignment.h"
-#include "prism/runtime/spherical_harmonics.h"
+#include "prism/scene/image.h"
+#include "prism/scene/light_assignment.h"
+#include "prism/scene/spherical_harmonics.h"
 
-namespace prism::lighting {
+namespace prism::scene {
 namespace {
 
-using math::Vec3;
+using scene::Vec3;
 
 scene::Light point(Vec3 position, double intensity, double range = 10) {
   scene::Light l;
@@ -38,12 +38,12 @@ const Vec3 kCenter{0, 0, 0};
 const Vec3 kHalf{0.5, 0.5, 0.5};
 
 TEST(Falloff, MatchesTheLibraryDefinition) {
-  EXPECT_DOUBLE_EQ(prism::falloff(0), 1);
-  EXPECT_DOUBLE_EQ(prism::falloff(0.5), 1 / 13.5);
-  EXPECT_DOUBLE_EQ(prism::falloff(0.64), 1 / 17.0);
-  EXPECT_NEAR(prism::falloff(0.82), 1 / 21.5 * 0.5, 1e-15);
-  EXPECT_EQ(prism::falloff(1), 0);
-  EXPECT_EQ(prism::falloff(5), 0);
+  EXPECT_DOUBLE_EQ(prism::scene::falloff(0), 1);
+  EXPECT_DOUBLE_EQ(prism::scene::falloff(0.5), 1 / 13.5);
+  EXPECT_DOUBLE_EQ(prism::scene::falloff(0.64), 1 / 17.0);
+  EXPECT_NEAR(prism::scene::falloff(0.82), 1 / 21.5 * 0.5, 1e-15);
+  EXPECT_EQ(prism::scene::falloff(1), 0);
+  EXPECT_EQ(prism::scene::falloff(5), 0);
 }
 
 TEST(Reach, RangeAgainstTheNearestPointOfTheBounds) {
@@ -152,14 +152,14 @@ TEST(Keywords, PerLightType) {
 // --- spherical harmonics --------------------------------------------------------
 
 Vec3 fibonacci(int s, int n) {
-  const double z = 1 - (2 * s + 1.0) / n, r = std::sqrt(1 - z * z), phi = math::kPi * (3 - std::sqrt(5.0)) * s;
+  const double z = 1 - (2 * s + 1.0) / n, r = std::sqrt(1 - z * z), phi = scene::kPi * (3 - std::sqrt(5.0)) * s;
   return {r * std::cos(phi), r * std::sin(phi), z};
 }
 
 TEST(SphericalHarmonics, AmbientIsTheSameEverywhere) {
   Sh9 sh{};
   addAmbient(sh, {0.2, 0.3, 0.4});
-  for (Vec3 n : {Vec3{1, 0, 0}, Vec3{0, -1, 0}, math::normalize(Vec3{1, 2, 3})}) {
+  for (Vec3 n : {Vec3{1, 0, 0}, Vec3{0, -1, 0}, scene::normalize(Vec3{1, 2, 3})}) {
     const Vec3 v = evaluate(sh, n);
     EXPECT_NEAR(v.x, 0.2, 1e-12);
     EXPECT_NEAR(v.z, 0.4, 1e-12);
@@ -169,16 +169,16 @@ TEST(SphericalHarmonics, AmbientIsTheSameEverywhere) {
 TEST(SphericalHarmonics, DirectionalProjectionMatchesNumericalIntegration) {
   // Irradiance of a light from d is c * max(0, n.d); project that clamped
   // cosine numerically and compare with the analytic projection.
-  const Vec3 d = math::normalize(Vec3{0.3, 0.8, -0.5});
+  const Vec3 d = scene::normalize(Vec3{0.3, 0.8, -0.5});
   Sh9 analytic{};
   addDirectionalLight(analytic, d, {1, 1, 1});
   const int n = 200000;
   std::array<double, 9> numeric{};
   for (int s = 0; s < n; ++s) {
     const Vec3 w = fibonacci(s, n);
-    const double f = std::max(0.0, math::dot(w, d));
+    const double f = std::max(0.0, scene::dot(w, d));
     const auto y = shBasis(w);
-    for (int i = 0; i < 9; ++i) numeric[i] += f * y[i] * 4 * math::kPi / n;
+    for (int i = 0; i < 9; ++i) numeric[i] += f * y[i] * 4 * scene::kPi / n;
   }
   for (int i = 0; i < 9; ++i) EXPECT_NEAR(analytic[i].x, numeric[i], 2e-4) << "coefficient " << i;
 }
@@ -201,7 +201,7 @@ TEST(SphericalHarmonics, PackingEvaluatesLikeShadeSH9) {
   for (int s = 0; s < 50; ++s) {
     const Vec3 n = fibonacci(s, 50);
     // ShadeSH9: dot(SHA, (n, 1)) + dot(SHB, n.xyzz * n.yzzx) + SHC * (x^2 - y^2)
-    auto shade = [&](const math::Vec4& a, const math::Vec4& b, double c) {
+    auto shade = [&](const scene::Vec4& a, const scene::Vec4& b, double c) {
       return a.x * n.x + a.y * n.y + a.z * n.z + a.w + b.x * n.x * n.y + b.y * n.y * n.z + b.z * n.z * n.z +
              b.w * n.z * n.x + c * (n.x * n.x - n.y * n.y);
     };
@@ -213,4 +213,4 @@ TEST(SphericalHarmonics, PackingEvaluatesLikeShadeSH9) {
 }
 
 }  // namespace
-}  // namespace prism::lighting
+}  // namespace prism::scene

@@ -1,7 +1,7 @@
 // Meshes: Unity-sized primitives, their winding and normals, bounds, and the
 // OBJ loader (handedness conversion, indices, computed normals, diagnostics).
 
-#include "prism/runtime/mesh.h"
+#include "prism/scene/mesh.h"
 
 #include <gtest/gtest.h>
 
@@ -9,13 +9,13 @@
 #include <string>
 #include <vector>
 
-#include "prism/runtime/math.h"
+#include "prism/scene/math.h"
 #include "run_command.h"
 
 namespace prism {
 namespace {
 
-using math::Vec3;
+using scene::Vec3;
 
 std::string fixture(const std::string& name) {
   return std::string(test::sourceDir()) + "/tests/fixtures/meshes/" + name;
@@ -35,30 +35,30 @@ std::vector<std::string> formatted(const DiagnosticList& diagnostics) {
 
 // Structure, unit normals, and the documented front face: cross(p1-p0, p2-p0)
 // agrees with the vertex normals of every triangle.
-void checkMesh(const Mesh& mesh, const std::string& name) {
+void checkMesh(const scene::Mesh& mesh, const std::string& name) {
   SCOPED_TRACE(name);
   ASSERT_EQ(mesh.normals.size(), mesh.positions.size());
   ASSERT_EQ(mesh.uvs.size(), mesh.positions.size());
   ASSERT_EQ(mesh.indices.size() % 3, 0u);
   for (uint32_t index : mesh.indices) ASSERT_LT(index, mesh.positions.size());
-  for (const Vec3& n : mesh.normals) EXPECT_NEAR(math::length(n), 1.0, 1e-12);
+  for (const Vec3& n : mesh.normals) EXPECT_NEAR(scene::length(n), 1.0, 1e-12);
   for (size_t t = 0; t < mesh.indices.size(); t += 3) {
     const uint32_t a = mesh.indices[t], b = mesh.indices[t + 1], c = mesh.indices[t + 2];
-    const Vec3 geometric = math::cross(mesh.positions[b] - mesh.positions[a], mesh.positions[c] - mesh.positions[a]);
-    ASSERT_GT(math::length(geometric), 0) << "degenerate triangle " << t / 3;
+    const Vec3 geometric = scene::cross(mesh.positions[b] - mesh.positions[a], mesh.positions[c] - mesh.positions[a]);
+    ASSERT_GT(scene::length(geometric), 0) << "degenerate triangle " << t / 3;
     for (uint32_t v : {a, b, c})
-      EXPECT_GT(math::dot(math::normalize(geometric), mesh.normals[v]), 0) << "triangle " << t / 3;
+      EXPECT_GT(scene::dot(scene::normalize(geometric), mesh.normals[v]), 0) << "triangle " << t / 3;
   }
 }
 
 TEST(Mesh, SphereIsUnitySizedAndTooBigToBatch) {
-  const Mesh sphere = makeSphere();
+  const scene::Mesh sphere = scene::makeSphere();
   checkMesh(sphere, "sphere");
   EXPECT_EQ(sphere.positions.size(), 523u);
   EXPECT_GT(sphere.positions.size(), 300u);
   EXPECT_EQ(sphere.indices.size(), 912u * 3);
   for (size_t i = 0; i < sphere.positions.size(); ++i) {
-    EXPECT_NEAR(math::length(sphere.positions[i]), 0.5, 1e-12);
+    EXPECT_NEAR(scene::length(sphere.positions[i]), 0.5, 1e-12);
     expectNear(sphere.normals[i], sphere.positions[i] / 0.5, 1e-12);
     EXPECT_GE(sphere.uvs[i][0], 0.0);
     EXPECT_LE(sphere.uvs[i][0], 1.0);
@@ -67,9 +67,9 @@ TEST(Mesh, SphereIsUnitySizedAndTooBigToBatch) {
   for (size_t t = 0; t < sphere.indices.size(); t += 3) {
     const Vec3 p0 = sphere.positions[sphere.indices[t]], p1 = sphere.positions[sphere.indices[t + 1]],
                p2 = sphere.positions[sphere.indices[t + 2]];
-    EXPECT_GT(math::dot(math::normalize(math::cross(p1 - p0, p2 - p0)), math::normalize(p0 + p1 + p2)), 0.95) << t / 3;
+    EXPECT_GT(scene::dot(scene::normalize(scene::cross(p1 - p0, p2 - p0)), scene::normalize(p0 + p1 + p2)), 0.95) << t / 3;
   }
-  const Bounds b = meshBounds(sphere);
+  const scene::Bounds b = meshBounds(sphere);
   expectNear(b.center, {0, 0, 0}, 1e-12);
   expectNear(b.extents, {0.5, 0.5, 0.5}, 1e-12);
   // The front (-Z) is the middle of the texture, u growing towards +X.
@@ -85,11 +85,11 @@ TEST(Mesh, SphereIsUnitySizedAndTooBigToBatch) {
 }
 
 TEST(Mesh, CubeHas24VerticesAndFlatFaces) {
-  const Mesh cube = makeCube();
+  const scene::Mesh cube = scene::makeCube();
   checkMesh(cube, "cube");
   EXPECT_EQ(cube.positions.size(), 24u);
   EXPECT_EQ(cube.indices.size(), 36u);
-  const Bounds b = meshBounds(cube);
+  const scene::Bounds b = meshBounds(cube);
   expectNear(b.center, {0, 0, 0}, 0);
   expectNear(b.extents, {0.5, 0.5, 0.5}, 0);
   const Vec3 faceNormals[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
@@ -97,13 +97,13 @@ TEST(Mesh, CubeHas24VerticesAndFlatFaces) {
     for (int k = 0; k < 4; ++k) {
       const size_t v = static_cast<size_t>(4 * f + k);
       expectNear(cube.normals[v], faceNormals[f], 0);
-      EXPECT_DOUBLE_EQ(math::dot(cube.positions[v], faceNormals[f]), 0.5);
+      EXPECT_DOUBLE_EQ(scene::dot(cube.positions[v], faceNormals[f]), 0.5);
     }
   // Each triangle's geometric normal is exactly its face normal.
   for (size_t t = 0; t < cube.indices.size(); t += 3) {
     const Vec3 p0 = cube.positions[cube.indices[t]], p1 = cube.positions[cube.indices[t + 1]],
                p2 = cube.positions[cube.indices[t + 2]];
-    expectNear(math::normalize(math::cross(p1 - p0, p2 - p0)), cube.normals[cube.indices[t]], 1e-15);
+    expectNear(scene::normalize(scene::cross(p1 - p0, p2 - p0)), cube.normals[cube.indices[t]], 1e-15);
   }
   // The front face (-Z, layer 5): u grows with +x, v with +y.
   for (int k = 0; k < 4; ++k) {
@@ -114,11 +114,11 @@ TEST(Mesh, CubeHas24VerticesAndFlatFaces) {
 }
 
 TEST(Mesh, PlaneIsUnitys10x10Grid) {
-  const Mesh plane = makePlane();
+  const scene::Mesh plane = scene::makePlane();
   checkMesh(plane, "plane");
   EXPECT_EQ(plane.positions.size(), 121u);
   EXPECT_EQ(plane.indices.size(), 200u * 3);
-  const Bounds b = meshBounds(plane);
+  const scene::Bounds b = meshBounds(plane);
   expectNear(b.center, {0, 0, 0}, 0);
   expectNear(b.extents, {5, 0, 5}, 0);
   for (const Vec3& n : plane.normals) expectNear(n, {0, 1, 0}, 0);
@@ -129,7 +129,7 @@ TEST(Mesh, PlaneIsUnitys10x10Grid) {
 }
 
 TEST(Mesh, QuadIsUnitysQuad) {
-  const Mesh quad = makeQuad();
+  const scene::Mesh quad = scene::makeQuad();
   checkMesh(quad, "quad");
   const Vec3 positions[4] = {{-0.5, -0.5, 0}, {0.5, -0.5, 0}, {-0.5, 0.5, 0}, {0.5, 0.5, 0}};
   const std::array<double, 2> uvs[4] = {{0, 0}, {1, 0}, {0, 1}, {1, 1}};
@@ -142,26 +142,26 @@ TEST(Mesh, QuadIsUnitysQuad) {
   EXPECT_EQ(quad.indices, (std::vector<uint32_t>{0, 3, 1, 3, 0, 2}));
 }
 
-// The renderer's VkFrontFace: with math::perspective and a positive-height
+// The renderer's VkFrontFace: with scene::perspective and a positive-height
 // viewport, triangles facing the camera have negative area in Vulkan's
 // framebuffer formula (front for VK_FRONT_FACE_CLOCKWISE), those facing away positive.
 TEST(Mesh, FrontFacesAreClockwiseOnScreen) {
   const Vec3 camera{0.3, 0.7, -15};
   // World → view for a camera at `camera` with no rotation (looking along +Z).
-  const math::Mat4 viewProjection = math::perspective(60, 1.5, 0.1, 100) * math::translation(-camera);
+  const scene::Mat4 viewProjection = scene::perspective(60, 1.5, 0.1, 100) * scene::translation(-camera);
   const double width = 300, height = 200;
-  for (const auto& [name, mesh] : {std::pair<std::string, Mesh>{"cube", makeCube()},
-                                   {"sphere", makeSphere()},
-                                   {"quad", makeQuad()},
-                                   {"plane", makePlane()}}) {
-    const math::Mat4 model = math::trs({0.2, -0.1, 0.5}, {20, 35, 10}, {1, 1, 1});
+  for (const auto& [name, mesh] : {std::pair<std::string, scene::Mesh>{"cube", scene::makeCube()},
+                                   {"sphere", scene::makeSphere()},
+                                   {"quad", scene::makeQuad()},
+                                   {"plane", scene::makePlane()}}) {
+    const scene::Mat4 model = scene::trs({0.2, -0.1, 0.5}, {20, 35, 10}, {1, 1, 1});
     int front = 0, back = 0;
     for (size_t t = 0; t < mesh.indices.size(); t += 3) {
       double xf[3], yf[3];
       Vec3 world[3];
       for (int k = 0; k < 3; ++k) {
-        world[k] = math::transformPoint(model, mesh.positions[mesh.indices[t + static_cast<size_t>(k)]]);
-        const math::Vec4 clip = viewProjection * math::Vec4{world[k].x, world[k].y, world[k].z, 1};
+        world[k] = scene::transformPoint(model, mesh.positions[mesh.indices[t + static_cast<size_t>(k)]]);
+        const scene::Vec4 clip = viewProjection * scene::Vec4{world[k].x, world[k].y, world[k].z, 1};
         ASSERT_GT(clip.w, 0);
         xf[k] = (clip.x / clip.w + 1) / 2 * width;
         yf[k] = (clip.y / clip.w + 1) / 2 * height;
@@ -172,9 +172,9 @@ TEST(Mesh, FrontFacesAreClockwiseOnScreen) {
       // Which side the camera sees, from the mesh's own normals (not the winding).
       Vec3 normal;
       for (int k = 0; k < 3; ++k)
-        normal = normal + math::transformDirection(model, mesh.normals[mesh.indices[t + static_cast<size_t>(k)]]);
+        normal = normal + scene::transformDirection(model, mesh.normals[mesh.indices[t + static_cast<size_t>(k)]]);
       const Vec3 centroid = (world[0] + world[1] + world[2]) / 3;
-      const double facing = math::dot(math::normalize(normal), math::normalize(camera - centroid));
+      const double facing = scene::dot(scene::normalize(normal), scene::normalize(camera - centroid));
       if (std::abs(facing) < 0.2) continue;  // near the silhouette
       if (facing > 0) {
         EXPECT_LT(area, 0) << name << " triangle " << t / 3;
@@ -193,20 +193,20 @@ TEST(Mesh, FrontFacesAreClockwiseOnScreen) {
 }
 
 TEST(Mesh, Bounds) {
-  EXPECT_EQ(meshBounds(Mesh{}).extents.x, 0);
-  const Bounds local = meshBounds(makeCube());
-  const math::Mat4 m = math::trs({1, 2, 3}, {0, 45, 0}, {1, 2, 1});
-  const Bounds world = transformBounds(local, m);
+  EXPECT_EQ(scene::meshBounds(scene::Mesh{}).extents.x, 0);
+  const scene::Bounds local = scene::meshBounds(scene::makeCube());
+  const scene::Mat4 m = scene::trs({1, 2, 3}, {0, 45, 0}, {1, 2, 1});
+  const scene::Bounds world = transformBounds(local, m);
   expectNear(world.center, {1, 2, 3}, 1e-12);
   expectNear(world.extents, {std::sqrt(0.5), 1, std::sqrt(0.5)}, 1e-12);
   // Against the 8 corners, for an arbitrary rotation.
-  const math::Mat4 r = math::trs({-1, 0.5, 2}, {10, 20, 30}, {0.5, 3, 1.5});
-  const Bounds box{{0.1, 0.2, 0.3}, {1, 2, 3}};
-  const Bounds t = transformBounds(box, r);
+  const scene::Mat4 r = scene::trs({-1, 0.5, 2}, {10, 20, 30}, {0.5, 3, 1.5});
+  const scene::Bounds box{{0.1, 0.2, 0.3}, {1, 2, 3}};
+  const scene::Bounds t = transformBounds(box, r);
   Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
   for (int k = 0; k < 8; ++k) {
     const Vec3 corner = box.center + Vec3{k & 1 ? 1. : -1., k & 2 ? 1. : -1., k & 4 ? 1. : -1.} * box.extents;
-    const Vec3 p = math::transformPoint(r, corner);
+    const Vec3 p = scene::transformPoint(r, corner);
     lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
     hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
   }
@@ -216,7 +216,7 @@ TEST(Mesh, Bounds) {
 
 TEST(Obj, LoadsQuadsNegativeIndicesAndMissingNormals) {
   DiagnosticList diagnostics;
-  const std::optional<Mesh> mesh = loadObj(fixture("mixed.obj"), diagnostics);
+  const std::optional<scene::Mesh> mesh = scene::loadObj(fixture("mixed.obj"), diagnostics);
   ASSERT_TRUE(mesh) << (diagnostics.empty() ? "" : formatDiagnostic(diagnostics.items()[0]));
   EXPECT_TRUE(diagnostics.empty());
   checkMesh(*mesh, "mixed.obj");
@@ -246,13 +246,13 @@ TEST(Obj, ComputedNormalsAreAreaWeighted) {
       "f 1 2 3\n"
       "f 1 4 2\n";
   DiagnosticList diagnostics;
-  const std::optional<Mesh> mesh = parseObj(text, "tent.obj", diagnostics);
+  const std::optional<scene::Mesh> mesh = scene::parseObj(text, "tent.obj", diagnostics);
   ASSERT_TRUE(mesh);
   EXPECT_TRUE(diagnostics.empty());
   checkMesh(*mesh, "tent");
   // Areas 1.5 (+Z) and 0.5 (-Y); after negating x the normals are the same
   // (no x component). Shared vertices 1 and 2: normalize(1.5·z − 0.5·y).
-  const Vec3 shared = math::normalize(Vec3{0, -0.5, 1.5});
+  const Vec3 shared = scene::normalize(Vec3{0, -0.5, 1.5});
   ASSERT_EQ(mesh->positions.size(), 4u);
   for (size_t i = 0; i < 4; ++i) {
     const Vec3 p = mesh->positions[i];
@@ -273,7 +273,7 @@ TEST(Obj, CornerFormsPolygonsCommentsAndCrlf) {
       "vn 0 0 2\r\n"
       "f 1/1/1 2//1 -3/-1/-1 4/2 5  # trailing comment\r\n";
   DiagnosticList diagnostics;
-  const std::optional<Mesh> mesh = parseObj(text, "pentagon.obj", diagnostics);
+  const std::optional<scene::Mesh> mesh = scene::parseObj(text, "pentagon.obj", diagnostics);
   ASSERT_TRUE(mesh) << (diagnostics.empty() ? "" : formatDiagnostic(diagnostics.items()[0]));
   EXPECT_TRUE(diagnostics.empty());
   checkMesh(*mesh, "pentagon");
@@ -294,7 +294,7 @@ TEST(Obj, CornerFormsPolygonsCommentsAndCrlf) {
 TEST(Obj, MalformedFileDiagnostics) {
   const std::string path = fixture("malformed.obj");
   DiagnosticList diagnostics;
-  EXPECT_FALSE(loadObj(path, diagnostics));
+  EXPECT_FALSE(scene::loadObj(path, diagnostics));
   const std::vector<std::string> expected = {
       path + ":5:7: error: expected a number, got 'zero'",
       path + ":6:1: error: 'v' needs 3 coordinates, got 2",
@@ -318,18 +318,18 @@ TEST(Obj, MalformedFileDiagnostics) {
 TEST(Obj, FileProblems) {
   {
     DiagnosticList diagnostics;
-    EXPECT_FALSE(loadObj(fixture("no-such.obj"), diagnostics));
+    EXPECT_FALSE(scene::loadObj(fixture("no-such.obj"), diagnostics));
     EXPECT_EQ(formatted(diagnostics), std::vector<std::string>{fixture("no-such.obj") + ": error: cannot open file"});
   }
   {
     DiagnosticList diagnostics;
-    EXPECT_FALSE(loadObj(fixture("empty.obj"), diagnostics));
+    EXPECT_FALSE(scene::loadObj(fixture("empty.obj"), diagnostics));
     EXPECT_EQ(formatted(diagnostics), std::vector<std::string>{fixture("empty.obj") + ": error: no faces in file"});
   }
   {
     DiagnosticList diagnostics;
-    const std::optional<Mesh> mesh =
-        parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 0\nf 1//1 2//1 3//1\n", "z.obj", diagnostics);
+    const std::optional<scene::Mesh> mesh =
+        scene::parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 0\nf 1//1 2//1 3//1\n", "z.obj", diagnostics);
     ASSERT_TRUE(mesh);
     EXPECT_EQ(formatted(diagnostics),
               std::vector<std::string>{"z.obj:4:1: warning: zero-length normal; faces using it get a computed normal"});
@@ -340,7 +340,7 @@ TEST(Obj, FileProblems) {
     std::string text;
     for (int i = 0; i < 500; ++i) text += "v x y z\n";
     DiagnosticList diagnostics;
-    EXPECT_FALSE(parseObj(text, "junk.obj", diagnostics));
+    EXPECT_FALSE(scene::parseObj(text, "junk.obj", diagnostics));
     EXPECT_EQ(diagnostics.size(), 101u);
     EXPECT_EQ(diagnostics.items().back().message, "too many errors; giving up");
   }

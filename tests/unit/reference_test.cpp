@@ -20,8 +20,8 @@
 namespace prism::reference {
 namespace {
 
-using math::Vec3;
-using math::Vec4;
+using scene::Vec3;
+using scene::Vec4;
 
 constexpr int kSize = 8;
 
@@ -217,7 +217,7 @@ ReferenceImage flatReference(int w, int h, Vec3 color) {
 
 TEST(ReferenceComparison, StepsLinearErrorNonFiniteAndMask) {
   const ReferenceImage ref = flatReference(4, 4, {0.5, 0.5, 0.5});
-  Image gpu = solidImage(4, 4, 0.5, 0.5, 0.5, 1);
+  scene::Image gpu = scene::solidImage(4, 4, 0.5, 0.5, 0.5, 1);
   const ReferenceComparison same = compareWithReference(gpu, ref, {});
   EXPECT_EQ(same.metrics.maxSteps, 0);
   EXPECT_TRUE(std::isinf(same.metrics.psnr));

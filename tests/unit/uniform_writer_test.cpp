@@ -53,7 +53,7 @@ TEST(UniformWriter, WritesByNameAtReflectedOffsets) {
 TEST(UniformWriter, MatricesFollowTheMemberLayout) {
   const UniformBuffer b = layout();
   UniformWriter w(b);
-  math::Mat4 m;
+  scene::Mat4 m;
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) m.at(r, c) = 10 * r + c;  // element (row, column)
   EXPECT_TRUE(w.setMatrix("_HlslMatrix", m));

@@ -4,12 +4,12 @@
 #include <cmath>
 #include <filesystem>
 
-#include "prism/runtime/image.h"
+#include "prism/scene/image.h"
 
 namespace prism::validation {
 namespace {
 
-using math::Vec3;
+using scene::Vec3;
 
 const char* const kLightKeywords[] = {"DIRECTIONAL", "DIRECTIONAL_COOKIE", "POINT", "POINT_COOKIE", "SPOT"};
 
@@ -87,7 +87,7 @@ bool writeExerciseTextures(const std::string& folder, DiagnosticList& diagnostic
   std::filesystem::create_directories(folder, ignored);
   // Smooth patterns: the reference and the GPU interpolate uv slightly
   // differently, and a hard texel edge would turn that into large errors.
-  Image albedo = solidImage(32, 32, 0, 0, 0, 1);
+  scene::Image albedo = scene::solidImage(32, 32, 0, 0, 0, 1);
   for (int y = 0; y < 32; ++y)
     for (int x = 0; x < 32; ++x) {
       float* p = albedo.texel(x, y);
@@ -95,7 +95,7 @@ bool writeExerciseTextures(const std::string& folder, DiagnosticList& diagnostic
       p[1] = static_cast<float>(std::round((0.55 + 0.4 * std::cos(y * 0.29)) * 255) / 255);
       p[2] = static_cast<float>(std::round((0.5 + 0.3 * std::sin((x + y) * 0.2)) * 255) / 255);
     }
-  Image cookie = solidImage(64, 64, 0, 0, 0, 1);
+  scene::Image cookie = scene::solidImage(64, 64, 0, 0, 0, 1);
   for (int y = 0; y < 64; ++y)
     for (int x = 0; x < 64; ++x) {
       const double u = (x + 0.5) / 64 - 0.5, v = (y + 0.5) / 64 - 0.5;
@@ -105,7 +105,7 @@ bool writeExerciseTextures(const std::string& folder, DiagnosticList& diagnostic
       p[0] = p[1] = p[2] = p[3] = static_cast<float>(std::round(a * 255) / 255);
     }
   // A cross of six 16 × 16 faces, each a different smooth gradient.
-  Image cross = solidImage(64, 48, 0, 0, 0, 0);
+  scene::Image cross = scene::solidImage(64, 48, 0, 0, 0, 0);
   const int origin[6][2] = {{32, 16}, {0, 16}, {16, 0}, {16, 32}, {16, 16}, {48, 16}};
   for (int f = 0; f < 6; ++f)
     for (int y = 0; y < 16; ++y)
@@ -114,8 +114,8 @@ bool writeExerciseTextures(const std::string& folder, DiagnosticList& diagnostic
         float* p = cross.texel(origin[f][0] + x, origin[f][1] + y);
         p[0] = p[1] = p[2] = p[3] = static_cast<float>(std::round(a * 255) / 255);
       }
-  return writePng(albedo, file(folder, "albedo.png"), diagnostics) &&
-         writePng(cookie, file(folder, "cookie.png"), diagnostics) &&
+  return scene::writePng(albedo, file(folder, "albedo.png"), diagnostics) &&
+         scene::writePng(cookie, file(folder, "cookie.png"), diagnostics) &&
          writePng(cross, file(folder, "cookie-cross.png"), diagnostics);
 }
 

@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "prism/reference/reference_renderer.h"
-#include "prism/runtime/image_compare.h"
+#include "prism/scene/image_compare.h"
 #include "prism/runtime/renderer.h"
 #include "prism/runtime/shader_library.h"
 #include "prism/validation/exercise_scenes.h"
@@ -15,7 +15,7 @@ namespace prism::validation {
 namespace {
 
 namespace fs = std::filesystem;
-using math::Vec4;
+using scene::Vec4;
 using nlohmann::json;
 
 const char* spaceName(ColorSpace s) { return s == ColorSpace::Linear ? "linear" : "gamma"; }
@@ -215,8 +215,8 @@ ValidationCase Validator::runCase(const scene::Scene& scene, const std::string& 
   const std::string golden = scene.file + ".expected.png";
   if (!target && fs::exists(golden)) {
     DiagnosticList goldenDiagnostics;
-    if (auto expected = loadPng(golden, goldenDiagnostics)) {
-      const ImageComparison g = compareImages(c.gpu, *expected, 3.0 / 255, 1);
+    if (auto expected = scene::loadPng(golden, goldenDiagnostics)) {
+      const scene::ImageComparison g = compareImages(c.gpu, *expected, 3.0 / 255, 1);
       if (!g.sameSize || g.mismatched > g.pixels / 1000) {
         std::snprintf(line, sizeof line, "differs from %s: %zu of %zu pixels off by more than 3/255", golden.c_str(),
                       g.mismatched, g.pixels);

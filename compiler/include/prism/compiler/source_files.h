@@ -11,11 +11,9 @@
 #include <vector>
 
 #include "prism/diagnostics/diagnostic.h"
+#include "prism/io/read_file.h"
 
 namespace prism {
-
-// The whole file, or nullopt with "cannot open file" at `path`.
-std::optional<std::string> readSourceFile(const std::string& path, DiagnosticList& diagnostics);
 
 // `#include "name"` resolves relative to the including file's folder, then
 // in each -I folder in order, then in the bundled shader library.

@@ -8,14 +8,14 @@
 
 #include "prism/diagnostics/diagnostic.h"
 #include "prism/reference/falloff.h"
-#include "prism/runtime/image.h"
-#include "prism/runtime/math.h"
-#include "prism/runtime/scene.h"
+#include "prism/scene/image.h"
+#include "prism/scene/math.h"
+#include "prism/scene/scene.h"
 
 namespace prism::reference {
 
 struct LightAtPoint {
-  math::Vec3 direction;  // unit, from the point towards the light
+  scene::Vec3 direction;  // unit, from the point towards the light
   double attenuation = 1;
 };
 
@@ -28,14 +28,14 @@ class LightSource {
 
   const scene::Light& light() const { return light_; }
   // World → light space as docs/SHADERLIB.md recommends it (range, cone and cookie size folded in).
-  const math::Mat4& worldToLight() const { return worldToLight_; }
-  LightAtPoint at(math::Vec3 worldPosition, const Falloff& falloff) const;
+  const scene::Mat4& worldToLight() const { return worldToLight_; }
+  LightAtPoint at(scene::Vec3 worldPosition, const Falloff& falloff) const;
 
  private:
   scene::Light light_;
-  math::Mat4 worldToLight_;
-  std::optional<Image> cookie2D_;
-  std::optional<CubeImage> cookieCube_;
+  scene::Mat4 worldToLight_;
+  std::optional<scene::Image> cookie2D_;
+  std::optional<scene::CubeImage> cookieCube_;
 };
 
 }  // namespace prism::reference

@@ -11,7 +11,7 @@
 #include "prism/reference/reference_renderer.h"
 #include "prism/reference/sh_lighting.h"
 #include "prism/reference/vertex_lights.h"
-#include "prism/runtime/scene.h"
+#include "prism/scene/scene.h"
 
 namespace prism::reference {
 
@@ -28,10 +28,10 @@ struct ObjectLightingPlan {
 };
 
 // `center`, `extents`: the object's world bounds.
-ObjectLightingPlan planObjectLighting(const scene::Scene& scene, math::Vec3 center, math::Vec3 extents,
+ObjectLightingPlan planObjectLighting(const scene::Scene& scene, scene::Vec3 center, scene::Vec3 extents,
                                       const LightingApproximations& approximations);
 
 // colour × intensity × weight in the scene's colour space, as the light uniforms hold it.
-math::Vec3 shaderLightColor(const scene::Scene& scene, const scene::Light& light, double weight);
+scene::Vec3 shaderLightColor(const scene::Scene& scene, const scene::Light& light, double weight);
 
 }  // namespace prism::reference

@@ -20,7 +20,7 @@
 #include <array>
 #include <functional>
 
-#include "prism/runtime/math.h"
+#include "prism/scene/math.h"
 
 namespace prism::reference {
 
@@ -41,7 +41,7 @@ struct Fragment {
 
 // Calls `emit` once for every pixel of the width × height target the triangle
 // covers. `clip` are the three vertices in clip space, in the mesh's order.
-void rasterizeTriangle(const std::array<math::Vec4, 3>& clip, int width, int height, const RasterState& state,
+void rasterizeTriangle(const std::array<scene::Vec4, 3>& clip, int width, int height, const RasterState& state,
                        const std::function<void(const Fragment&)>& emit);
 
 }  // namespace prism::reference

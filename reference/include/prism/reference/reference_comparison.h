@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "prism/reference/reference_renderer.h"
-#include "prism/runtime/image.h"
+#include "prism/scene/image.h"
 
 namespace prism::reference {
 
@@ -46,20 +46,20 @@ struct ReferenceComparison {
 };
 
 // `gpu` holds target values (RenderOptions::floatTarget).
-ReferenceComparison compareWithReference(const Image& gpu, const ReferenceImage& reference,
+ReferenceComparison compareWithReference(const scene::Image& gpu, const ReferenceImage& reference,
                                          const ComparisonOptions& options);
 
 // The reference as the RGBA32F image a GPU returns (alpha 1), e.g. to compare
 // one reference with another: same model against ground truth.
-Image asTargetImage(const ReferenceImage& reference);
+scene::Image asTargetImage(const ReferenceImage& reference);
 
 // What an 8-bit target would show, for PNGs: clamped, sRGB-encoded in linear scenes.
 double outputValue(double targetValue, scene::ColorSpace colorSpace);
-Image displayImage(const Image& target, scene::ColorSpace colorSpace);
-Image displayImage(const ReferenceImage& reference);
+scene::Image displayImage(const scene::Image& target, scene::ColorSpace colorSpace);
+scene::Image displayImage(const ReferenceImage& reference);
 
 // Black (no error) through red and yellow to white at `fullScaleSteps`;
 // masked pixels dark blue, non-finite ones magenta.
-Image errorHeatMap(const ReferenceComparison& comparison, double fullScaleSteps);
+scene::Image errorHeatMap(const ReferenceComparison& comparison, double fullScaleSteps);
 
 }  // namespace prism::reference

@@ -27,8 +27,8 @@
 #include "prism/reference/coverage.h"
 #include "prism/reference/rasterizer.h"
 #include "prism/reference/standard_material.h"
-#include "prism/runtime/math.h"
-#include "prism/runtime/scene.h"
+#include "prism/scene/math.h"
+#include "prism/scene/scene.h"
 
 namespace prism::reference {
 
@@ -64,10 +64,10 @@ struct ReferenceImage {
   // Per pixel (row 0 at the top), what an RGBA32F target holds after the frame:
   // the shader's output summed over passes, gamma-space values in a gamma scene,
   // linear in a linear one; unclamped.
-  std::vector<math::Vec3> color;
+  std::vector<scene::Vec3> color;
   Coverage coverage;
 
-  math::Vec3 at(int x, int y) const { return color[static_cast<size_t>(y) * width + x]; }
+  scene::Vec3 at(int x, int y) const { return color[static_cast<size_t>(y) * width + x]; }
 };
 
 // `materials[i]` is scene.objects[i]'s. Null with diagnostics when a mesh or

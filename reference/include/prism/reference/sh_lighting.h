@@ -9,27 +9,27 @@
 #include <array>
 #include <functional>
 
-#include "prism/runtime/math.h"
+#include "prism/scene/math.h"
 
 namespace prism::reference {
 
 class ShLighting {
  public:
-  void addUniform(math::Vec3 radiance);
+  void addUniform(scene::Vec3 radiance);
   // A light of (linear) colour C arriving from `towardLight`: L_lm += π·C·Y_lm(ω).
-  void addLight(math::Vec3 towardLight, math::Vec3 color);
+  void addLight(scene::Vec3 towardLight, scene::Vec3 color);
   // ∫ radiance(ω)·Y_lm(ω) dω over `samples` directions of a Fibonacci sphere
   // (z_s = 1 − (2s + 1)/N, φ_s = s·π(3 − √5)), each weighted 4π/N.
-  void addEnvironment(const std::function<math::Vec3(math::Vec3)>& radiance, int samples);
+  void addEnvironment(const std::function<scene::Vec3(scene::Vec3)>& radiance, int samples);
 
   // S(n) of ShadeSH9 before any gamma encoding, linear, unclamped.
-  math::Vec3 evaluate(math::Vec3 n) const;
+  scene::Vec3 evaluate(scene::Vec3 n) const;
 
  private:
-  std::array<math::Vec3, 9> projection_{};  // Y00; Y1-1, Y10, Y11; Y2-2, Y2-1, Y20, Y21, Y22
+  std::array<scene::Vec3, 9> projection_{};  // Y00; Y1-1, Y10, Y11; Y2-2, Y2-1, Y20, Y21, Y22
 };
 
 // ShadeSH9(n): S(n), encoded with the exact sRGB curve in gamma space.
-math::Vec3 shadeSh9(const ShLighting& sh, math::Vec3 n, bool gammaSpace);
+scene::Vec3 shadeSh9(const ShLighting& sh, scene::Vec3 n, bool gammaSpace);
 
 }  // namespace prism::reference

@@ -2,20 +2,20 @@
 // The procedural sky of docs/SCENE.md ("The procedural sky"): its radiance,
 // drawn per pixel behind the scene and projected into every object's SH.
 
-#include "prism/runtime/math.h"
-#include "prism/runtime/scene.h"
+#include "prism/scene/math.h"
+#include "prism/scene/scene.h"
 
 namespace prism::reference {
 
 struct SkySun {
-  math::Vec3 direction{0, 0, 1};  // towards the sun
-  math::Vec3 color;               // linear, × intensity
+  scene::Vec3 direction{0, 0, 1};  // towards the sun
+  scene::Vec3 color;               // linear, × intensity
 };
 
 // The brightest enabled directional light (intensity × luminance, the first of equals).
 SkySun skySunOf(const scene::Scene& scene);
 
 // Linear radiance along unit `direction`, before exposure and ambient intensity.
-math::Vec3 skyRadianceAlong(const scene::ProceduralSky& sky, math::Vec3 direction, const SkySun& sun);
+scene::Vec3 skyRadianceAlong(const scene::ProceduralSky& sky, scene::Vec3 direction, const SkySun& sun);
 
 }  // namespace prism::reference

@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "prism/diagnostics/diagnostic.h"
-#include "prism/runtime/image.h"
-#include "prism/runtime/math.h"
-#include "prism/runtime/scene.h"
+#include "prism/scene/image.h"
+#include "prism/scene/math.h"
+#include "prism/scene/scene.h"
 
 namespace prism::reference {
 
@@ -28,8 +28,8 @@ struct PropertyDeclaration {
 };
 
 struct StandardMaterial {
-  math::Vec3 tint{1, 1, 1};
-  Image albedo;                            // as sampled (rows in Unity's uv order, decoded in linear scenes)
+  scene::Vec3 tint{1, 1, 1};
+  scene::Image albedo;                            // as sampled (rows in Unity's uv order, decoded in linear scenes)
   std::array<double, 4> albedoTiling{1, 1, 0, 0};  // _MainTex_ST: uv·xy + zw
   double metallic = 0;
   double smoothness = 0.5;

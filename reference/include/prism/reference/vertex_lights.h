@@ -5,17 +5,17 @@
 
 #include <vector>
 
-#include "prism/runtime/math.h"
+#include "prism/scene/math.h"
 
 namespace prism::reference {
 
 struct VertexLight {
-  math::Vec3 position;
-  math::Vec3 color;          // as unity_LightColor holds it: scene colour space, × intensity × weight
+  scene::Vec3 position;
+  scene::Vec3 color;          // as unity_LightColor holds it: scene colour space, × intensity × weight
   double attenuation = 0;    // unity_4LightAtten0 = 25 / range²
 };
 
 // Σ_k color_k · max(0, n·Δ_k / |Δ_k|) / (1 + |Δ_k|²·atten_k), |Δ_k|² clamped to ≥ 1e-6.
-math::Vec3 shadeFourPointLights(const std::vector<VertexLight>& lights, math::Vec3 position, math::Vec3 normal);
+scene::Vec3 shadeFourPointLights(const std::vector<VertexLight>& lights, scene::Vec3 position, scene::Vec3 normal);
 
 }  // namespace prism::reference

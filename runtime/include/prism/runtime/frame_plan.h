@@ -17,10 +17,10 @@
 #include <vector>
 
 #include "prism/diagnostics/diagnostic.h"
-#include "prism/runtime/light_assignment.h"
-#include "prism/runtime/math.h"
-#include "prism/runtime/mesh.h"
-#include "prism/runtime/scene.h"
+#include "prism/scene/light_assignment.h"
+#include "prism/scene/math.h"
+#include "prism/scene/mesh.h"
+#include "prism/scene/scene.h"
 #include "prism/runtime/shader_library.h"
 
 namespace prism::runtime {
@@ -58,10 +58,10 @@ struct PlannedDraw {
   size_t variant = 0;
   bool exactVariant = true;
   std::vector<std::string> requestedKeywords;
-  std::optional<lighting::WeightedLight> light;  // the pixel light, if any
+  std::optional<scene::WeightedLight> light;  // the pixel light, if any
   PipelineState state;
   std::map<std::string, std::vector<double>> values;  // scalars and vectors (arrays flattened), by uniform name
-  std::map<std::string, math::Mat4> matrices;
+  std::map<std::string, scene::Mat4> matrices;
   std::map<std::string, TextureSource> textures;
 };
 
@@ -70,10 +70,10 @@ struct LightingCounts {
 };
 
 struct FramePlan {
-  math::Mat4 view, projection;
+  scene::Mat4 view, projection;
   std::vector<PlannedDraw> draws;
-  std::vector<lighting::ObjectLighting> lighting;  // per object
-  std::vector<math::Vec3> boundsCenter, boundsExtents;  // per object, world space
+  std::vector<scene::ObjectLighting> lighting;  // per object
+  std::vector<scene::Vec3> boundsCenter, boundsExtents;  // per object, world space
   size_t batches = 0;           // draws issued
   size_t savedByBatching = 0;   // draws that batching removed
   LightingCounts lights;
@@ -89,12 +89,12 @@ struct PlanOptions {
 
 struct MeshInfo {
   size_t vertexCount = 0;
-  math::Vec3 center, extents;  // local bounds
+  scene::Vec3 center, extents;  // local bounds
 };
 
 // Every object's mesh (primitives generated, OBJ files read), in object order.
 struct SceneMeshes {
-  std::vector<Mesh> meshes;
+  std::vector<scene::Mesh> meshes;
   std::vector<MeshInfo> infos;
 };
 std::optional<SceneMeshes> loadSceneMeshes(const scene::Scene& scene, DiagnosticList& diagnostics);
@@ -102,9 +102,5 @@ std::optional<SceneMeshes> loadSceneMeshes(const scene::Scene& scene, Diagnostic
 // `meshes[i]` describes scene.objects[i]'s mesh.
 std::optional<FramePlan> planFrame(const scene::Scene& scene, const std::vector<MeshInfo>& meshes, ShaderCache& shaders,
                                    const PlanOptions& options, DiagnosticList& diagnostics);
-
-// Colour conversions of docs/SHADERLIB.md (exact sRGB curve).
-double gammaToLinear(double value);
-double linearToGamma(double value);
 
 }  // namespace prism::runtime

@@ -11,8 +11,8 @@
 #include "prism/compiler/compile_pipeline.h"
 #include "prism/diagnostics/diagnostic.h"
 #include "prism/runtime/frame_plan.h"
-#include "prism/runtime/image.h"
-#include "prism/runtime/scene.h"
+#include "prism/scene/image.h"
+#include "prism/scene/scene.h"
 #include "prism/runtime/vulkan_context.h"
 
 namespace prism::runtime {
@@ -28,7 +28,7 @@ struct RenderOptions {
   int timedFrames = 0;       // draw the frame this many more times and time each (benchmarks)
   // The falloff table (docs/SHADERLIB.md): texels and their storage precision.
   int falloffTableSize = 1024;
-  TexelPrecision falloffPrecision = TexelPrecision::Float32;
+  scene::TexelPrecision falloffPrecision = scene::TexelPrecision::Float32;
 };
 
 struct DrawInfo {
@@ -64,10 +64,10 @@ struct FrameStats {
 };
 
 struct RenderResult {
-  Image image;  // as the target holds it: gamma-space values, or linear for float targets
+  scene::Image image;  // as the target holds it: gamma-space values, or linear for float targets
   FrameStats stats;
   std::vector<DrawInfo> draws;
-  std::vector<Image> afterEachDraw;  // with frameDebug
+  std::vector<scene::Image> afterEachDraw;  // with frameDebug
   std::vector<std::string> validationMessages;
   // With timedFrames: seconds per frame (record, submit, wait for the GPU, read back).
   std::vector<double> frameSeconds;

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "prism/compiler/reflection.h"
-#include "prism/runtime/math.h"
+#include "prism/scene/math.h"
 
 namespace prism::runtime {
 
@@ -21,7 +21,7 @@ class UniformWriter {
   // Scalars, vectors and arrays of them, flattened (e.g. 8 x vec4 = 32 values).
   // False when the block has no such member.
   bool set(const std::string& name, const std::vector<double>& values);
-  bool setMatrix(const std::string& name, const math::Mat4& matrix);
+  bool setMatrix(const std::string& name, const scene::Mat4& matrix);
 
   const std::vector<uint8_t>& bytes() const { return bytes_; }
   std::vector<std::string> unsetMembers() const;

@@ -9,7 +9,7 @@
 #include "prism/compiler/compile_pipeline.h"
 #include "prism/compiler/variant_collection.h"
 #include "prism/diagnostics/diagnostic.h"
-#include "prism/runtime/scene.h"
+#include "prism/scene/scene.h"
 
 namespace prism::runtime {
 

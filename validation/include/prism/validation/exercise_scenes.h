@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "prism/diagnostics/diagnostic.h"
-#include "prism/runtime/scene.h"
+#include "prism/scene/scene.h"
 
 namespace prism::validation {
 

@@ -13,7 +13,7 @@
 #include "prism/compiler/compile_pipeline.h"
 #include "prism/diagnostics/diagnostic.h"
 #include "prism/reference/reference_comparison.h"
-#include "prism/runtime/image.h"
+#include "prism/scene/image.h"
 #include "prism/runtime/vulkan_context.h"
 #include "prism/validation/standard_model.h"
 
@@ -36,7 +36,7 @@ struct ValidationCase {
   reference::ComparisonMetrics metrics;
   size_t coveredPixels = 0;         // pixels the reference sees an object in
   std::vector<std::string> failures;
-  Image gpu, reference, heatMap;    // display images (values 0..1) for the report
+  scene::Image gpu, reference, heatMap;    // display images (values 0..1) for the report
 
   bool passed() const { return failures.empty(); }
 };

@@ -6,9 +6,9 @@
 
 #include <cstddef>
 
-#include "prism/runtime/image.h"
+#include "prism/scene/image.h"
 
-namespace prism {
+namespace prism::scene {
 
 struct ImageComparison {
   bool sameSize = false;
@@ -21,4 +21,4 @@ struct ImageComparison {
 
 ImageComparison compareImages(const Image& actual, const Image& expected, double tolerance, int searchRadius);
 
-}  // namespace prism
+}  // namespace prism::scene

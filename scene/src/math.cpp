@@ -1,6 +1,6 @@
-#include "prism/runtime/math.h"
+#include "prism/scene/math.h"
 
-namespace prism::math {
+namespace prism::scene {
 
 Mat4 rotationEuler(Vec3 degrees) {
   const double x = degrees.x * kPi / 180, y = degrees.y * kPi / 180, z = degrees.z * kPi / 180;
@@ -60,4 +60,4 @@ Mat4 inverse(const Mat4& a) {
   return out;
 }
 
-}  // namespace prism::math
+}  // namespace prism::scene

@@ -1,17 +1,17 @@
-#include "prism/runtime/light_assignment.h"
+#include "prism/scene/light_assignment.h"
 
 #include <algorithm>
 
-#include "prism/runtime/image.h"
+#include "prism/scene/image.h"
 
-namespace prism::lighting {
+namespace prism::scene {
 namespace {
 
 // A light this many times more important than the next one takes its role
 // fully; closer than that, the two modes share it.
 constexpr double kFadeBand = 0.5;
 
-double luminance(math::Vec3 c) { return 0.2126 * c.x + 0.7152 * c.y + 0.0722 * c.z; }
+double luminance(scene::Vec3 c) { return 0.2126 * c.x + 0.7152 * c.y + 0.0722 * c.z; }
 
 // The share the more important light keeps in its better mode.
 double transitionWeight(double importance, double nextImportance) {
@@ -21,20 +21,20 @@ double transitionWeight(double importance, double nextImportance) {
 
 }  // namespace
 
-bool lightReaches(const scene::Light& light, math::Vec3 center, math::Vec3 extents) {
+bool lightReaches(const scene::Light& light, scene::Vec3 center, scene::Vec3 extents) {
   if (light.type == scene::LightType::Directional) return true;
   // Distance from the light to the nearest point of the box.
-  const math::Vec3 d = light.position - center;
-  const math::Vec3 outside{std::max(0.0, std::abs(d.x) - extents.x), std::max(0.0, std::abs(d.y) - extents.y),
+  const scene::Vec3 d = light.position - center;
+  const scene::Vec3 outside{std::max(0.0, std::abs(d.x) - extents.x), std::max(0.0, std::abs(d.y) - extents.y),
                            std::max(0.0, std::abs(d.z) - extents.z)};
-  return math::dot(outside, outside) < light.range * light.range;
+  return scene::dot(outside, outside) < light.range * light.range;
 }
 
-double lightImportance(const scene::Light& light, math::Vec3 point) {
+double lightImportance(const scene::Light& light, scene::Vec3 point) {
   const double brightness = light.intensity * luminance(light.color);
   if (light.type == scene::LightType::Directional) return brightness;
-  const math::Vec3 d = light.position - point;
-  return brightness * prism::falloff(math::dot(d, d) / (light.range * light.range));
+  const scene::Vec3 d = light.position - point;
+  return brightness * prism::scene::falloff(scene::dot(d, d) / (light.range * light.range));
 }
 
 const char* lightKeyword(const scene::Light& light) {
@@ -46,7 +46,7 @@ const char* lightKeyword(const scene::Light& light) {
   return "DIRECTIONAL";
 }
 
-ObjectLighting assignLights(const scene::Scene& scene, math::Vec3 center, math::Vec3 extents) {
+ObjectLighting assignLights(const scene::Scene& scene, scene::Vec3 center, scene::Vec3 extents) {
   const size_t vertexSlots = static_cast<size_t>(std::clamp(scene.vertexLightCount, 0, 4));
   struct Candidate {
     size_t index;
@@ -125,4 +125,4 @@ ObjectLighting assignLights(const scene::Scene& scene, math::Vec3 center, math::
   return result;
 }
 
-}  // namespace prism::lighting
+}  // namespace prism::scene

@@ -7,9 +7,9 @@
 // Front faces (every mesh here, generated or loaded):
 //   Seen from the side the surface faces (the side its normals point to), the
 //   three vertices of a front triangle run CLOCKWISE, as in Unity. Equivalently:
-//   math::cross(p1 - p0, p2 - p0) (the component formula in math.h) points
+//   scene::cross(p1 - p0, p2 - p0) (the component formula in math.h) points
 //   along the outward normal, i.e. dot(cross, vertex normal) > 0.
-//   For the renderer: with math::perspective (which flips y into Vulkan clip
+//   For the renderer: with scene::perspective (which flips y into Vulkan clip
 //   space) and a positive-height viewport, such a triangle has negative area in
 //   Vulkan's framebuffer formula, so use VK_FRONT_FACE_CLOCKWISE; ShaderLab's
 //   `Cull Back` (the default) = VK_CULL_MODE_BACK_BIT. A negative-height
@@ -26,21 +26,21 @@
 #include <vector>
 
 #include "prism/diagnostics/diagnostic.h"
-#include "prism/runtime/math.h"
+#include "prism/scene/math.h"
 
-namespace prism {
+namespace prism::scene {
 
 // A triangle list: 3 indices per triangle into positions/normals/uvs, which all
 // have the same length. Normals are unit length.
 struct Mesh {
-  std::vector<math::Vec3> positions, normals;
+  std::vector<scene::Vec3> positions, normals;
   std::vector<std::array<double, 2>> uvs;
   std::vector<uint32_t> indices;
 };
 
 // An axis-aligned box, as Unity's Bounds: min = center - extents, max = center + extents.
 struct Bounds {
-  math::Vec3 center, extents;
+  scene::Vec3 center, extents;
 };
 
 // The AABB of the mesh's positions (every position, used by a triangle or not).
@@ -49,7 +49,7 @@ Bounds meshBounds(const Mesh& mesh);
 
 // The world AABB of `bounds` transformed by `m`: the tightest box holding all 8
 // transformed corners. `m` must be affine (bottom row 0 0 0 1), as trs() is.
-Bounds transformBounds(const Bounds& bounds, const math::Mat4& m);
+Bounds transformBounds(const Bounds& bounds, const scene::Mat4& m);
 
 // Sphere of radius 0.5 at the origin, a UV sphere of kSphereRings latitude bands
 // and kSphereSegments longitude segments. Vertices: each pole is split into one
@@ -110,4 +110,4 @@ std::optional<Mesh> loadObj(const std::string& path, DiagnosticList& diagnostics
 // The same from text in memory; `sourceName` is the file name used in diagnostics.
 std::optional<Mesh> parseObj(const std::string& text, const std::string& sourceName, DiagnosticList& diagnostics);
 
-}  // namespace prism
+}  // namespace prism::scene

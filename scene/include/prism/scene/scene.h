@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "prism/diagnostics/diagnostic.h"
-#include "prism/runtime/math.h"
+#include "prism/scene/math.h"
 
 namespace prism::scene {
 
@@ -19,11 +19,11 @@ enum class LightType { Directional, Point, Spot };
 enum class RenderMode { Auto, Important, NotImportant };
 
 struct Camera {
-  math::Vec3 position{0, 1, -10};
-  math::Vec3 rotation{0, 0, 0};  // Euler degrees
+  scene::Vec3 position{0, 1, -10};
+  scene::Vec3 rotation{0, 0, 0};  // Euler degrees
   double fieldOfView = 60;       // vertical, degrees
   double nearPlane = 0.3, farPlane = 1000;
-  math::Vec4 background{0.19, 0.30, 0.47, 1};  // colour the target is cleared to (in the scene's colour space)
+  scene::Vec4 background{0.19, 0.30, 0.47, 1};  // colour the target is cleared to (in the scene's colour space)
 };
 
 // A cookie texture: a 2D image (spot, directional) or a cube map (point),
@@ -37,10 +37,10 @@ struct Cookie {
 struct Light {
   std::string name;
   LightType type = LightType::Directional;
-  math::Vec3 color{1, 1, 1};
+  scene::Vec3 color{1, 1, 1};
   double intensity = 1;
-  math::Vec3 position{0, 0, 0};
-  math::Vec3 rotation{50, -30, 0};  // the light shines along its +Z
+  scene::Vec3 position{0, 0, 0};
+  scene::Vec3 rotation{50, -30, 0};  // the light shines along its +Z
   double range = 10;
   double spotAngle = 30;  // full cone angle, degrees
   std::optional<Cookie> cookie;
@@ -48,7 +48,7 @@ struct Light {
   RenderMode renderMode = RenderMode::Auto;
   bool enabled = true;
 
-  math::Vec3 forward() const;  // unit direction the light shines along
+  scene::Vec3 forward() const;  // unit direction the light shines along
 };
 
 struct Material {
@@ -66,23 +66,23 @@ struct MeshRef {
 struct Object {
   std::string name;
   MeshRef mesh;
-  math::Vec3 position{0, 0, 0}, rotation{0, 0, 0}, scale{1, 1, 1};
+  scene::Vec3 position{0, 0, 0}, rotation{0, 0, 0}, scale{1, 1, 1};
   Material material;
 
-  math::Mat4 localToWorld() const { return math::trs(position, rotation, scale); }
+  scene::Mat4 localToWorld() const { return scene::trs(position, rotation, scale); }
 };
 
 struct ProceduralSky {
   // A simple analytic sky: horizon/zenith/ground colours plus a sun disc in
   // the direction of the main directional light (docs/SCENE.md).
-  math::Vec3 zenith{0.25, 0.45, 0.85}, horizon{0.75, 0.82, 0.90}, ground{0.35, 0.32, 0.30};
+  scene::Vec3 zenith{0.25, 0.45, 0.85}, horizon{0.75, 0.82, 0.90}, ground{0.35, 0.32, 0.30};
   double sunSize = 0.04;      // angular radius, radians
   double sunIntensity = 8;    // sun disc brightness relative to the light colour
   double exposure = 1;
 };
 
 struct Ambient {
-  math::Vec3 color{0, 0, 0};
+  scene::Vec3 color{0, 0, 0};
   std::optional<ProceduralSky> sky;  // when set, replaces `color` and is drawn as the background
   double intensity = 1;
 };

@@ -1,10 +1,10 @@
-#include "prism/runtime/image_compare.h"
+#include "prism/scene/image_compare.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-namespace prism {
+namespace prism::scene {
 namespace {
 
 double channelError(const Image& a, int ax, int ay, const Image& b, int bx, int by) {
@@ -48,4 +48,4 @@ ImageComparison compareImages(const Image& actual, const Image& expected, double
   return c;
 }
 
-}  // namespace prism
+}  // namespace prism::scene

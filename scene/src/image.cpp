@@ -1,4 +1,4 @@
-#include "prism/runtime/image.h"
+#include "prism/scene/image.h"
 
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
@@ -10,12 +10,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "prism/compiler/atomic_file.h"
+#include "prism/io/atomic_file.h"
 
-namespace prism {
+namespace prism::scene {
 
-using math::Vec3;
-using math::Vec4;
+using scene::Vec3;
+using scene::Vec4;
 
 bool isValidImage(const Image& image) {
   return image.width > 0 && image.height > 0 && image.channels == 4 &&
@@ -418,4 +418,4 @@ Image withPrecision(Image image, TexelPrecision precision) {
   return image;
 }
 
-}  // namespace prism
+}  // namespace prism::scene

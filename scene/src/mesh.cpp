@@ -1,5 +1,5 @@
-#include "prism/compiler/source_files.h"
-#include "prism/runtime/mesh.h"
+#include "prism/io/read_file.h"
+#include "prism/scene/mesh.h"
 
 #include <charconv>
 #include <cmath>
@@ -9,9 +9,9 @@
 #include <sstream>
 #include <string_view>
 
-namespace prism {
+namespace prism::scene {
 
-using math::Vec3;
+using scene::Vec3;
 
 Bounds meshBounds(const Mesh& mesh) {
   if (mesh.positions.empty()) return {};
@@ -23,14 +23,14 @@ Bounds meshBounds(const Mesh& mesh) {
   return {(lo + hi) * 0.5, (hi - lo) * 0.5};
 }
 
-Bounds transformBounds(const Bounds& bounds, const math::Mat4& m) {
+Bounds transformBounds(const Bounds& bounds, const scene::Mat4& m) {
   // Arvo: each world extent is the sum of |m| times the local extents, exact
   // for the box of the 8 transformed corners of an affine transform.
   const double e[3] = {bounds.extents.x, bounds.extents.y, bounds.extents.z};
   double out[3] = {0, 0, 0};
   for (int row = 0; row < 3; ++row)
     for (int c = 0; c < 3; ++c) out[row] += std::abs(m.at(row, c)) * e[c];
-  return {math::transformPoint(m, bounds.center), {out[0], out[1], out[2]}};
+  return {scene::transformPoint(m, bounds.center), {out[0], out[1], out[2]}};
 }
 
 namespace {
@@ -48,7 +48,7 @@ void addTriangle(Mesh& mesh, uint32_t a, uint32_t b, uint32_t c) { mesh.indices.
 // along -n in a left-handed world). Vertices: bottom-left, bottom-right,
 // top-left, top-right; triangles clockwise seen from outside.
 void addSquare(Mesh& mesh, Vec3 center, Vec3 n, Vec3 up) {
-  const Vec3 right = math::cross(n, up);
+  const Vec3 right = scene::cross(n, up);
   const uint32_t base = static_cast<uint32_t>(mesh.positions.size());
   addVertex(mesh, center - right * 0.5 - up * 0.5, n, 0, 0);
   addVertex(mesh, center + right * 0.5 - up * 0.5, n, 1, 0);
@@ -66,10 +66,10 @@ Mesh makeSphere() {
   // Direction at latitude index i (0 = south pole) and longitude u in [0, 1]:
   // u = 0 at +Z, u = 0.5 at -Z, growing towards +X seen from -Z.
   auto direction = [](int i, double u) {
-    const double theta = math::kPi * i / rings;  // from the south pole
-    const double phi = 2 * math::kPi * u;
+    const double theta = scene::kPi * i / rings;  // from the south pole
+    const double phi = 2 * scene::kPi * u;
     const double s = std::sin(theta);
-    return math::normalize(Vec3{-std::sin(phi) * s, -std::cos(theta), std::cos(phi) * s});
+    return scene::normalize(Vec3{-std::sin(phi) * s, -std::cos(theta), std::cos(phi) * s});
   };
   // South pole: one vertex per segment.
   for (int j = 0; j < segments; ++j) addVertex(mesh, {0, -0.5, 0}, {0, -1, 0}, (j + 0.5) / segments, 0);
@@ -262,9 +262,9 @@ class ObjParser {
         return;
       }
       const Vec3 normal{-n[0], n[1], n[2]};
-      const bool usable = math::length(normal) > 0;
+      const bool usable = scene::length(normal) > 0;
       if (!usable) warning(line, col, "zero-length normal; faces using it get a computed normal");
-      normals_.push_back(math::normalize(normal));
+      normals_.push_back(scene::normalize(normal));
       normalUsable_.push_back(usable);
     } else if (name == "f") {
       parseFace(tokens, line);
@@ -354,7 +354,7 @@ class ObjParser {
     for (const auto& tri : triangles_) {
       const Vec3 p0 = positions_[static_cast<size_t>(tri[0].v)], p1 = positions_[static_cast<size_t>(tri[1].v)],
                  p2 = positions_[static_cast<size_t>(tri[2].v)];
-      const Vec3 faceNormal = math::cross(p1 - p0, p2 - p0);  // length = 2·area
+      const Vec3 faceNormal = scene::cross(p1 - p0, p2 - p0);  // length = 2·area
       for (const CornerKey& c : tri)
         computed[static_cast<size_t>(c.v)] = computed[static_cast<size_t>(c.v)] + faceNormal;
     }
@@ -369,8 +369,8 @@ class ObjParser {
           if (c.vn >= 0) {
             n = normals_[static_cast<size_t>(c.vn)];
           } else {
-            n = math::normalize(computed[static_cast<size_t>(c.v)]);
-            if (math::length(n) == 0) {
+            n = scene::normalize(computed[static_cast<size_t>(c.v)]);
+            if (scene::length(n) == 0) {
               n = {0, 1, 0};
               undefinedNormal = true;
             }
@@ -409,4 +409,4 @@ std::optional<Mesh> loadObj(const std::string& path, DiagnosticList& diagnostics
   return parseObj(*text, path, diagnostics);
 }
 
-}  // namespace prism
+}  // namespace prism::scene

@@ -2,13 +2,13 @@
 // The exact sRGB curve of docs/SHADERLIB.md ("Colour space"), per channel, no
 // clamping; negative values take the linear branch and stay negative.
 
-#include "prism/runtime/math.h"
+#include "prism/scene/math.h"
 
-namespace prism::reference {
+namespace prism::scene {
 
 double linearToSrgb(double linear);
 double srgbToLinear(double encoded);
-math::Vec3 linearToSrgb(math::Vec3 linear);
-math::Vec3 srgbToLinear(math::Vec3 encoded);
+scene::Vec3 linearToSrgb(scene::Vec3 linear);
+scene::Vec3 srgbToLinear(scene::Vec3 encoded);
 
-}  // namespace prism::reference
+}  // namespace prism::scene

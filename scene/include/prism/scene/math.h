@@ -11,7 +11,7 @@
 #include <array>
 #include <cmath>
 
-namespace prism::math {
+namespace prism::scene {
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -115,4 +115,4 @@ inline Mat4 trs(Vec3 position, Vec3 eulerDegrees, Vec3 scale) {
 // x right, y down on screen, depth 0 at `nearPlane`, 1 at `farPlane`.
 Mat4 perspective(double verticalFovDegrees, double aspect, double nearPlane, double farPlane);
 
-}  // namespace prism::math
+}  // namespace prism::scene

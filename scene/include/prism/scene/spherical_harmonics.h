@@ -11,36 +11,36 @@
 #include <array>
 #include <functional>
 
-#include "prism/runtime/math.h"
+#include "prism/scene/math.h"
 
-namespace prism::lighting {
+namespace prism::scene {
 
 // Coefficients (RGB) of the real basis in this order: Y00; Y1-1 (y), Y10 (z),
 // Y11 (x); Y2-2 (xy), Y2-1 (yz), Y20 (3z^2-1), Y21 (xz), Y22 (x^2-y^2).
-using Sh9 = std::array<math::Vec3, 9>;
+using Sh9 = std::array<scene::Vec3, 9>;
 
-std::array<double, 9> shBasis(math::Vec3 n);
+std::array<double, 9> shBasis(scene::Vec3 n);
 
 // Adds a light of colour c (already scaled by intensity and attenuation)
 // arriving from direction `towardLight`, convolved with the clamped cosine.
-void addDirectionalLight(Sh9& sh, math::Vec3 towardLight, math::Vec3 color);
+void addDirectionalLight(Sh9& sh, scene::Vec3 towardLight, scene::Vec3 color);
 
 // Adds a uniform colour: evaluate() returns it in every direction.
-void addAmbient(Sh9& sh, math::Vec3 color);
+void addAmbient(Sh9& sh, scene::Vec3 color);
 
 // Adds an environment by numerical integration over `samples` directions
 // (a Fibonacci sphere, deterministic).
-void addEnvironment(Sh9& sh, const std::function<math::Vec3(math::Vec3)>& radiance, int samples = 4096);
+void addEnvironment(Sh9& sh, const std::function<scene::Vec3(scene::Vec3)>& radiance, int samples = 4096);
 
 // The SH at normal n, as ShadeSH9 computes it before any gamma conversion.
-math::Vec3 evaluate(const Sh9& sh, math::Vec3 n);
+scene::Vec3 evaluate(const Sh9& sh, scene::Vec3 n);
 
 struct PackedSh {
-  math::Vec4 shAr, shAg, shAb;  // linear + constant terms, per channel: (x, y, z, constant)
-  math::Vec4 shBr, shBg, shBb;  // quadratic: (xy, yz, zz, xz)
-  math::Vec4 shC;               // x^2 - y^2, rgb
+  scene::Vec4 shAr, shAg, shAb;  // linear + constant terms, per channel: (x, y, z, constant)
+  scene::Vec4 shBr, shBg, shBb;  // quadratic: (xy, yz, zz, xz)
+  scene::Vec4 shC;               // x^2 - y^2, rgb
 };
 
 PackedSh packSh(const Sh9& sh);
 
-}  // namespace prism::lighting
+}  // namespace prism::scene

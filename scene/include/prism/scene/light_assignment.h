@@ -19,9 +19,9 @@
 #include <optional>
 #include <vector>
 
-#include "prism/runtime/scene.h"
+#include "prism/scene/scene.h"
 
-namespace prism::lighting {
+namespace prism::scene {
 
 // A light and the share of it this role carries (0..1).
 struct WeightedLight {
@@ -37,14 +37,14 @@ struct ObjectLighting {
 };
 
 // Does the light's range reach the axis-aligned box (center, extents)?
-bool lightReaches(const scene::Light& light, math::Vec3 center, math::Vec3 extents);
+bool lightReaches(const scene::Light& light, scene::Vec3 center, scene::Vec3 extents);
 
 // intensity x luminance x attenuation at `point` (1 for directional lights).
-double lightImportance(const scene::Light& light, math::Vec3 point);
+double lightImportance(const scene::Light& light, scene::Vec3 point);
 
-ObjectLighting assignLights(const scene::Scene& scene, math::Vec3 center, math::Vec3 extents);
+ObjectLighting assignLights(const scene::Scene& scene, scene::Vec3 center, scene::Vec3 extents);
 
 // The variant keyword of a pixel light: DIRECTIONAL, DIRECTIONAL_COOKIE, POINT, POINT_COOKIE or SPOT.
 const char* lightKeyword(const scene::Light& light);
 
-}  // namespace prism::lighting
+}  // namespace prism::scene

@@ -31,9 +31,9 @@
 #include <vector>
 
 #include "prism/diagnostics/diagnostic.h"
-#include "prism/runtime/math.h"
+#include "prism/scene/math.h"
 
-namespace prism {
+namespace prism::scene {
 
 struct Image {
   int width = 0, height = 0;
@@ -42,7 +42,7 @@ struct Image {
 
   float* texel(int x, int y) { return &pixels[(static_cast<size_t>(y) * width + x) * 4]; }
   const float* texel(int x, int y) const { return &pixels[(static_cast<size_t>(y) * width + x) * 4]; }
-  math::Vec4 at(int x, int y) const {
+  scene::Vec4 at(int x, int y) const {
     const float* p = texel(x, y);
     return {p[0], p[1], p[2], p[3]};
   }
@@ -139,7 +139,7 @@ struct CubeFaceCoord {
   int face = 4;
   double s = 0.5, t = 0.5;
 };
-CubeFaceCoord cubeFaceCoord(math::Vec3 direction);
+CubeFaceCoord cubeFaceCoord(scene::Vec3 direction);
 
 // Bilinear sample of a cube map at `direction` (need not be unit), as a Vulkan
 // sampler with linear min/mag filter and one mip level: cubeFaceCoord, then
@@ -150,7 +150,7 @@ CubeFaceCoord cubeFaceCoord(math::Vec3 direction);
 // Checked against lavapipe (llvmpipe, LLVM 15, R32G32B32A32_SFLOAT faces): it
 // agrees to 3e-7 on random, edge and exact-corner directions. A zero or non-finite direction, or an invalid cube, gives
 // (0, 0, 0, 0).
-math::Vec4 sampleCube(const CubeImage& cube, math::Vec3 direction);
+scene::Vec4 sampleCube(const CubeImage& cube, scene::Vec3 direction);
 
 // Bilinear sample (linear min/mag filter, one mip level) at normalized (u, v),
 // per the Vulkan rules: x = u·width − 0.5, i0 = floor(x), i1 = i0 + 1,
@@ -161,6 +161,6 @@ math::Vec4 sampleCube(const CubeImage& cube, math::Vec3 direction);
 // quantization (Vulkan allows rounding α, β to subTexelPrecisionBits ≥ 4;
 // lavapipe with float textures agreed with this to 3e-7). Non-finite
 // coordinates or an invalid image give (0, 0, 0, 0).
-math::Vec4 sampleBilinear(const Image& image, double u, double v, bool repeat);
+scene::Vec4 sampleBilinear(const Image& image, double u, double v, bool repeat);
 
-}  // namespace prism
+}  // namespace prism::scene

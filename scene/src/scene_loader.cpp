@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "prism/diagnostics/json_document.h"
-#include "prism/compiler/source_files.h"
-#include "prism/runtime/scene.h"
+#include "prism/io/read_file.h"
+#include "prism/scene/scene.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -72,13 +72,13 @@ class Reader : public JsonPathReader {
     return out;
   }
 
-  void vec3(const json& parent, const char* key, const std::string& path, math::Vec3& out) {
+  void vec3(const json& parent, const char* key, const std::string& path, scene::Vec3& out) {
     if (!parent.contains(key)) return;
     const auto v = numbers(parent.at(key), path + "/" + key, 3, 3);
     if (v.size() == 3) out = {v[0], v[1], v[2]};
   }
 
-  void color(const json& parent, const char* key, const std::string& path, math::Vec3& out) {
+  void color(const json& parent, const char* key, const std::string& path, scene::Vec3& out) {
     if (!parent.contains(key)) return;
     const auto v = numbers(parent.at(key), path + "/" + key, 3, 4);
     if (v.size() >= 3) out = {v[0], v[1], v[2]};
@@ -214,7 +214,7 @@ void readLight(Reader& r, const json& j, const std::string& path, Light& l) {
 
 }  // namespace
 
-math::Vec3 Light::forward() const { return math::normalize(math::transformDirection(math::rotationEuler(rotation), {0, 0, 1})); }
+scene::Vec3 Light::forward() const { return scene::normalize(scene::transformDirection(scene::rotationEuler(rotation), {0, 0, 1})); }
 
 const char* lightTypeName(LightType type) {
   switch (type) {
