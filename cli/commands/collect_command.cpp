@@ -5,7 +5,7 @@
 
 #include "../command_preamble.h"
 #include "commands.h"
-#include "prism/compiler/atomic_file.h"
+#include "prism/io/atomic_file.h"
 #include "prism/runtime/variant_collector.h"
 
 namespace prism::cli {

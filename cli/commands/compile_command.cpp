@@ -9,7 +9,7 @@
 
 #include "../command_preamble.h"
 #include "commands.h"
-#include "prism/compiler/atomic_file.h"
+#include "prism/io/atomic_file.h"
 #include "prism/compiler/compile_cache.h"
 #include "prism/compiler/compile_pipeline.h"
 #include "prism/compiler/depfile.h"

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "prism/compiler/atomic_file.h"
+#include "prism/io/atomic_file.h"
 #include "prism/compiler/content_hash.h"
 #include "prism/compiler/glslang_frontend.h"
 #include "prism/compiler/pipeline/compile_programs.h"

@@ -6,7 +6,6 @@
 #include <chrono>
 #include <filesystem>
 
-#include "prism/compiler/atomic_file.h"
 #include "prism/compiler/build_stamp.h"
 #include "prism/compiler/parallel.h"
 #include "prism/compiler/pipeline/assemble_manifest.h"
@@ -18,6 +17,7 @@
 #include "prism/compiler/pipeline/parse_and_expand.h"
 #include "prism/compiler/pipeline/preprocess_stages.h"
 #include "prism/compiler/pipeline/stage_jobs.h"
+#include "prism/io/atomic_file.h"
 
 namespace fs = std::filesystem;
 

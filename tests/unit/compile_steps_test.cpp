@@ -7,7 +7,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "prism/compiler/atomic_file.h"
+#include "prism/io/atomic_file.h"
 #include "prism/compiler/build_stamp.h"
 #include "prism/compiler/compile_pipeline.h"
 #include "prism/compiler/content_hash.h"
