@@ -72,11 +72,12 @@ std::optional<CompiledShader> compileShader(const std::string& path, const Compi
   if (diagnostics.hasErrors()) return std::nullopt;
 
   const std::vector<LinkedPass> linked = linkStages({*shader, jobs, deduped, compiled}, options, diagnostics);
+  if (diagnostics.hasErrors()) return std::nullopt;
+
   const std::map<std::string, CompileCache::Entry> blobs = collectBlobs(compiled);
   CompiledShader out;
   keepSource(*shader, out);
   out.manifest = assembleManifest({path, options, *out.ast, out.passes, shader->programs, linked, blobs});
-  if (diagnostics.hasErrors()) return std::nullopt;
 
   out.extraFiles = emitSources(blobs, options.emit, {path, 0, 0}, diagnostics);
   if (diagnostics.hasErrors()) return std::nullopt;
