@@ -8,6 +8,10 @@ add_library(prism_scene
   src/scene_loader.cpp
   src/mesh.cpp
   src/image.cpp
+  src/png.cpp
+  src/unity_textures.cpp
+  src/cube_image.cpp
+  src/sampling.cpp
   src/stb_impl.cpp
   src/image_compare.cpp
   src/light_assignment.cpp

@@ -17,6 +17,8 @@
 #include "prism/compiler/source_files.h"
 #include "prism/reference/reference_comparison.h"
 #include "prism/runtime/renderer.h"
+#include "prism/scene/unity_textures.h"
+#include "prism/scene/sampling.h"
 
 using namespace prism;
 using scene::Vec3;

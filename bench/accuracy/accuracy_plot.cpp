@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "prism/scene/image.h"
+#include "prism/scene/png.h"
 
 namespace {
 

@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "prism/io/atomic_file.h"
 #include "prism/runtime/renderer.h"
+#include "prism/scene/png.h"
 
 namespace prism::cli {
 namespace {

@@ -13,6 +13,7 @@
 #include "prism/io/atomic_file.h"
 #include "prism/validation/report_format.h"
 #include "prism/validation/validation.h"
+#include "prism/scene/png.h"
 
 namespace prism::cli {
 namespace {

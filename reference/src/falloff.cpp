@@ -1,4 +1,5 @@
 #include "prism/reference/falloff.h"
+#include "prism/scene/unity_textures.h"
 
 #include <algorithm>
 #include <cmath>

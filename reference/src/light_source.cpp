@@ -1,4 +1,8 @@
 #include "prism/reference/light_source.h"
+#include "prism/scene/png.h"
+#include "prism/scene/unity_textures.h"
+#include "prism/scene/cube_image.h"
+#include "prism/scene/sampling.h"
 
 #include <cmath>
 

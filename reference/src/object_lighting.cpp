@@ -4,6 +4,7 @@
 #include "prism/reference/falloff.h"
 #include "prism/reference/sky.h"
 #include "prism/scene/light_assignment.h"
+#include "prism/scene/unity_textures.h"
 
 namespace prism::reference {
 

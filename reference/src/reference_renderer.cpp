@@ -11,6 +11,8 @@
 #include "prism/reference/sky.h"
 #include "prism/reference/standard_brdf.h"
 #include "prism/scene/mesh.h"
+#include "prism/scene/unity_textures.h"
+#include "prism/scene/sampling.h"
 
 namespace prism::reference {
 namespace {

@@ -1,6 +1,8 @@
 #include "prism/reference/standard_material.h"
 
 #include "prism/scene/color_space.h"
+#include "prism/scene/png.h"
+#include "prism/scene/unity_textures.h"
 
 namespace prism::reference {
 namespace {

@@ -9,6 +9,7 @@
 #include "prism/scene/image.h"
 #include "prism/scene/procedural_sky.h"
 #include "prism/scene/spherical_harmonics.h"
+#include "prism/scene/unity_textures.h"
 
 namespace prism::runtime {
 namespace {

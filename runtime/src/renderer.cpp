@@ -15,6 +15,10 @@
 #include "prism/scene/mesh.h"
 #include "prism/runtime/render_target.h"
 #include "prism/runtime/uniform_writer.h"
+#include "prism/scene/png.h"
+#include "prism/scene/unity_textures.h"
+#include "prism/scene/cube_image.h"
+#include "prism/scene/sampling.h"
 #include "sky_shader.h"
 
 namespace prism::runtime {

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "prism/scene/image.h"
+#include "prism/scene/unity_textures.h"
 
 namespace prism::scene {
 namespace {

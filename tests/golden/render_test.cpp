@@ -15,6 +15,7 @@
 #include "example_scenes.h"
 #include "golden_image.h"
 #include "run_command.h"
+#include "prism/scene/png.h"
 
 namespace fs = std::filesystem;
 

@@ -24,6 +24,7 @@
 #include "prism/runtime/shader_library.h"
 #include "prism/reference/reference_comparison.h"
 #include "prism/runtime/renderer.h"
+#include "prism/scene/unity_textures.h"
 #include "run_command.h"
 
 namespace fs = std::filesystem;

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "golden_image.h"
+#include "prism/scene/png.h"
 
 int main(int argc, char** argv) {
   if (argc != 3) {

@@ -2,6 +2,10 @@
 // cookie, cube maps and the Vulkan-exact samplers.
 
 #include "prism/scene/image.h"
+#include "prism/scene/png.h"
+#include "prism/scene/unity_textures.h"
+#include "prism/scene/cube_image.h"
+#include "prism/scene/sampling.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

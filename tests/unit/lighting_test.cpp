@@ -6,6 +6,7 @@
 #include "prism/scene/image.h"
 #include "prism/scene/light_assignment.h"
 #include "prism/scene/spherical_harmonics.h"
+#include "prism/scene/unity_textures.h"
 
 namespace prism::scene {
 namespace {

@@ -16,6 +16,7 @@
 #include "prism/reference/sh_lighting.h"
 #include "prism/reference/standard_brdf.h"
 #include "prism/reference/vertex_lights.h"
+#include "prism/scene/unity_textures.h"
 
 namespace prism::reference {
 namespace {

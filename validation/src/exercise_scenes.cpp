@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "prism/scene/image.h"
+#include "prism/scene/png.h"
 
 namespace prism::validation {
 namespace {

@@ -10,6 +10,7 @@
 #include "prism/runtime/renderer.h"
 #include "prism/runtime/shader_library.h"
 #include "prism/validation/exercise_scenes.h"
+#include "prism/scene/png.h"
 
 namespace prism::validation {
 namespace {

@@ -11,6 +11,8 @@
 #include "prism/scene/image.h"
 #include "prism/scene/math.h"
 #include "prism/scene/scene.h"
+#include "prism/scene/unity_textures.h"
+#include "prism/scene/cube_image.h"
 
 namespace prism::reference {
 

@@ -14,6 +14,7 @@
 #include "prism/scene/image.h"
 #include "prism/scene/scene.h"
 #include "prism/runtime/vulkan_context.h"
+#include "prism/scene/sampling.h"
 
 namespace prism::runtime {
 
