@@ -1,6 +1,6 @@
 // Variant collection tests, all through the real `prism` executable:
 //   examples/scenes/NAME.scene.json.expected.collection.json   `prism collect` of that scene, exactly
-//   tests/golden/collections/*.expected.txt                    `prism variants --scene` reports (seed §4.1)
+//   tests/golden/collections/*.expected.txt                    `prism variants --scene` reports (the tutorial's "Shader Variants" overview)
 // Re-bless: PRISM_BLESS=1 ctest --test-dir build -R collection
 
 #include <gtest/gtest.h>
@@ -49,7 +49,7 @@ TEST(Collection, SpotlightNeedsTheKeywordlessBasePassAndSpot) {
             "2 variants of 1 shader for 1 scene -> /dev/null\n");
 }
 
-// The seed's "show variants" overview with a scene: DIRECTIONAL and POINT used.
+// The tutorial's "show variants" overview with a scene: DIRECTIONAL and POINT used.
 TEST(VariantsWithScene, DirectionalAndPoint) {
   const auto r = prism::test::runPrism({"variants", "tests/fixtures/render/directional-and-point-only.shader", "--scene",
                                         "tests/fixtures/collections/directional-and-point.scene.json"});
@@ -64,7 +64,7 @@ TEST(VariantsWithScene, DirectionalAndPointAsJson) {
   expectGolden(r.out, "tests/golden/collections/directional-and-point.expected.json");
 }
 
-// The tutorial's five additive variants, in the seed's order of use.
+// The tutorial's five additive variants, in the tutorial's order of use.
 TEST(VariantsWithScene, TutorialFiveLightKinds) {
   const auto r = prism::test::runPrism(
       {"variants", kTutorial, "--scene", "examples/scenes/point-light.scene.json", "--scene",

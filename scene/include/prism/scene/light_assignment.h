@@ -1,5 +1,5 @@
 #pragma once
-// Which lights light an object, and how: the forward path of the seed.
+// Which lights light an object, and how: Unity's forward path, as Catlike Coding, "Rendering 5: Multiple Lights" describes it.
 //
 // Per object (docs/SCENE.md, "Forward lighting"):
 //  - lights out of range of its bounds are skipped (directional lights always reach);

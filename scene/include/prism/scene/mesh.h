@@ -57,7 +57,7 @@ Bounds transformBounds(const Bounds& bounds, const scene::Mat4& m);
 // vertices each, the first and last at the same position (the seam, u = 0 and
 // u = 1, on the +Z side). Count: 2·24 + 19·25 = 523 vertices, 912 triangles:
 // like Unity's own sphere (515 vertices) above the dynamic batching limit of
-// 300, so spheres are drawn one by one as in the seed's batching example.
+// 300, so spheres are drawn one by one as in the tutorial's batching example ("Draw Call Batches").
 // u grows eastwards: seen from -Z (the front) it runs towards +X, u = 0.5 at
 // -Z; v = 0 at the south pole (y = -0.5), 1 at the north pole. Normals are
 // position / 0.5 exactly (unit).
