@@ -30,6 +30,7 @@ add_executable(prism_unit_tests
   unit/embed_test.cpp
   unit/embedded_build_test.cpp
   unit/mesh_test.cpp
+  unit/malformed_input_test.cpp
   unit/image_test.cpp
   unit/lighting_test.cpp
   unit/vulkan_test.cpp

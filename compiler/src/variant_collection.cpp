@@ -157,7 +157,9 @@ std::optional<VariantCollection> parseCollection(const std::string& text, const 
   CollectionReader r(path, diagnostics);
   if (!root->is_object()) return r.error("", "expected an object"), std::nullopt;
   r.checkKeys(*root, "", {"format", "formatVersion", "scenes", "shaders"});
-  if (root->value("format", "") != "prism-variant-collection" || root->value("formatVersion", 0) != 1)
+  // json::value() throws when the key holds another type: compare as JSON values instead.
+  if (root->find("format") == root->end() || (*root)["format"] != "prism-variant-collection" ||
+      root->find("formatVersion") == root->end() || (*root)["formatVersion"] != 1)
     return r.error("/format", "not a version 1 Prism variant collection"), std::nullopt;
   VariantCollection out;
   if (root->contains("scenes"))

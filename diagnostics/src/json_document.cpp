@@ -21,6 +21,12 @@ std::optional<nlohmann::json> parseJsonDocument(const std::string& text, const s
     if (const size_t at = message.find("syntax error"); at != std::string::npos) message = message.substr(at);
     diagnostics.error({path, line, column}, "invalid JSON: " + message);
     return std::nullopt;
+  } catch (const nlohmann::json::exception& e) {
+    // A number beyond a double's range (1e309) is out_of_range.406, not a parse_error.
+    std::string message = e.what();
+    if (const size_t at = message.find("] "); at != std::string::npos) message = message.substr(at + 2);
+    diagnostics.error({path, 0, 0}, "invalid JSON: " + message);
+    return std::nullopt;
   }
 }
 
