@@ -7,33 +7,17 @@
 #include <climits>
 #include <cmath>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 
 #include "prism/io/atomic_file.h"
+#include "prism/io/read_file.h"
 
 namespace prism::scene {
-namespace {
-
-bool readFile(const std::string& path, std::string& out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) return false;
-  out = text.str();
-  return true;
-}
-
-}  // namespace
 
 std::optional<Image> loadPng(const std::string& path, DiagnosticList& diagnostics) {
   const SourceLocation at{path, 0, 0};
-  std::string bytes;
-  if (!readFile(path, bytes)) {
-    diagnostics.error(at, "cannot open file");
-    return std::nullopt;
-  }
+  const std::optional<std::string> file = readSourceFile(path, diagnostics);
+  if (!file) return std::nullopt;
+  const std::string& bytes = *file;
   static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   if (bytes.size() < 8 || std::memcmp(bytes.data(), kSignature, 8) != 0) {
     diagnostics.error(at, "not a PNG file");

@@ -1,6 +1,10 @@
 #pragma once
 // Reading a whole input file, with the problem reported where the file is.
+// Only regular files are read, and only up to a size limit: a scene that names
+// /dev/zero, a FIFO or a folder is refused at once instead of blocking or
+// filling memory.
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -8,7 +12,13 @@
 
 namespace prism {
 
-// The whole file, or nullopt with "cannot open file" at `path`.
-std::optional<std::string> readSourceFile(const std::string& path, DiagnosticList& diagnostics);
+// Larger inputs than any shader, scene, mesh, image or manifest Prism reads.
+constexpr std::uintmax_t kDefaultReadLimit = std::uintmax_t{1} << 30;
+
+// The whole file, or nullopt with an error at `path`: "cannot open file"
+// (with the system's reason), "is a directory", "is not a regular file", or
+// "is larger than the limit of N bytes".
+std::optional<std::string> readSourceFile(const std::string& path, DiagnosticList& diagnostics,
+                                          std::uintmax_t limit = kDefaultReadLimit);
 
 }  // namespace prism
