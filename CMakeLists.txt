@@ -34,6 +34,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 
 add_subdirectory(diagnostics)
 add_subdirectory(variants)
+add_subdirectory(manifest)
 add_subdirectory(compiler)
 add_subdirectory(runtime)
 add_subdirectory(reference)

@@ -1,6 +1,6 @@
 #include "variants_report.h"
 
-#include "prism/compiler/shaderlab_json.h"
+#include "prism/manifest/manifest_writer.h"
 
 namespace prism::cli {
 namespace {
@@ -75,26 +75,18 @@ ordered_json passJson(const ShaderReport& report, const PassVariants& entry, siz
   // The product of the set sizes, before identical combinations and skip_variants.
   j["variantProduct"] = pass.program ? set.product : 0;
   j["refused"] = set.refused;
+  // Keyword sets and keywords in the manifest's shape.
   ordered_json sets = ordered_json::array();
-  for (const variants::KeywordDeclaration& declaration : set.declarations) {
-    ordered_json options = ordered_json::array();
-    for (const std::string& option : declaration.options) options.push_back(option.empty() ? "_" : option);
-    sets.push_back(options);
-  }
+  for (const variants::KeywordDeclaration& declaration : set.declarations) sets.push_back(manifest::keywordSetJson(declaration));
   j["keywordSets"] = sets;
-  ordered_json keywords = ordered_json::array();
-  for (size_t id = 0; id < set.space.size(); ++id) {
-    const auto kid = static_cast<variants::KeywordId>(id);
-    keywords.push_back({{"name", set.space.name(kid)}, {"stages", variants::stageMaskName(set.space.stages(kid))}});
-  }
-  j["keywords"] = keywords;
+  j["keywords"] = manifest::keywordsJson(set.space);
   ordered_json list = ordered_json::array();
   for (size_t i = 0; i < set.variants.size() && i < variantListLimit; ++i) list.push_back(set.variants[i].names(set.space));
   j["variants"] = list;
   j["variantsTruncated"] = set.variants.size() > variantListLimit;
   if (report.scenesGiven) j["usedInScene"] = usedVariants(report.sceneUse, entry.index);
-  j["renderState"] = shaderlab::renderStateJson(pass.state);
-  j["tags"] = shaderlab::tagsJson(pass.tags);
+  j["renderState"] = manifest::renderStateJson(pass.state);
+  j["tags"] = manifest::tagsJson(pass.tags);
   return j;
 }
 
@@ -145,11 +137,11 @@ ordered_json variantsJson(const ShaderReport& report, size_t variantListLimit) {
   if (report.shader) {
     const shaderlab::Shader& shader = *report.shader;
     ordered_json properties = ordered_json::array();
-    for (const shaderlab::Property& property : shader.properties) properties.push_back(shaderlab::propertyJson(property));
+    for (const shaderlab::Property& property : shader.properties) properties.push_back(manifest::propertyJson(property));
     j["properties"] = properties;
     ordered_json subShaders = ordered_json::array();
     for (const shaderlab::SubShader& sub : shader.subShaders) {
-      subShaders.push_back({{"tags", shaderlab::tagsJson(sub.tags)},
+      subShaders.push_back({{"tags", manifest::tagsJson(sub.tags)},
                             {"lod", sub.lod ? ordered_json(*sub.lod) : ordered_json(nullptr)},
                             {"passCount", sub.passes.size()}});
     }

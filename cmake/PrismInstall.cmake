@@ -1,6 +1,6 @@
 # `cmake --install`: the prism executable, the libraries and their headers,
 # the shader library and a package config, so that another project's
-# find_package(Prism CONFIG) gets Prism::runtime, Prism::compiler,
+# find_package(Prism CONFIG) gets Prism::runtime, Prism::compiler, Prism::manifest,
 # Prism::prism and prism_add_shaders().
 
 include(CMakePackageConfigHelpers)
@@ -8,12 +8,12 @@ include(CMakePackageConfigHelpers)
 set(PRISM_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/Prism CACHE STRING
     "Where the package config goes, relative to the prefix")
 
-install(TARGETS prism prism_runtime prism_compiler prism_variants prism_diagnostics
+install(TARGETS prism prism_runtime prism_compiler prism_manifest prism_variants prism_diagnostics
   EXPORT PrismTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-foreach(module IN ITEMS diagnostics variants compiler runtime)
+foreach(module IN ITEMS diagnostics variants manifest compiler runtime)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
 # The installed prism looks for it at <bin>/../share/prism/shaderlib.

@@ -8,12 +8,10 @@ find_package(spirv_cross_msl CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
 add_library(prism_compiler
-  src/shaderlab/ast.cpp
   src/shaderlab/lexer.cpp
   src/shaderlab/parser.cpp
   src/shaderlab/pragma_scanner.cpp
   src/shader_variants.cpp
-  src/shaderlab_json.cpp
   src/atomic_file.cpp
   src/depfile.cpp
   src/content_hash.cpp
@@ -22,7 +20,6 @@ add_library(prism_compiler
   src/glslang_frontend.cpp
   src/spirv_tools.cpp
   src/reflection.cpp
-  src/manifest.cpp
   src/compile_cache.cpp
   src/compile_pipeline.cpp
   src/variant_collection.cpp
@@ -37,7 +34,7 @@ target_compile_definitions(prism_compiler PRIVATE
   PRISM_VERSION="${PROJECT_VERSION}"
   PRISM_SHADERLIB_DIR="${PROJECT_SOURCE_DIR}/shaderlib")
 target_link_libraries(prism_compiler
-  PUBLIC prism_variants prism_diagnostics nlohmann_json::nlohmann_json Threads::Threads
+  PUBLIC prism_manifest prism_variants prism_diagnostics nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE $<BUILD_INTERFACE:prism_warnings>
           glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits glslang::HLSL
           SPIRV-Tools-opt SPIRV-Tools-static

@@ -27,5 +27,5 @@ target_include_directories(prism_runtime PUBLIC
 set_target_properties(prism_runtime PROPERTIES EXPORT_NAME runtime)
 add_library(Prism::runtime ALIAS prism_runtime)
 target_link_libraries(prism_runtime
-  PUBLIC prism_compiler prism_diagnostics Vulkan::Vulkan
+  PUBLIC prism_manifest prism_compiler prism_diagnostics Vulkan::Vulkan
   PRIVATE $<BUILD_INTERFACE:prism_warnings>)

@@ -1,12 +1,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(prism_test_support STATIC support/run_command.cpp support/example_scenes.cpp)
+add_library(prism_test_support STATIC support/run_command.cpp support/example_scenes.cpp support/json_mutations.cpp)
 target_include_directories(prism_test_support PUBLIC support)
 target_compile_definitions(prism_test_support PUBLIC
   PRISM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PRISM_EXECUTABLE="$<TARGET_FILE:prism>")
-target_link_libraries(prism_test_support PUBLIC GTest::gtest)
+target_link_libraries(prism_test_support PUBLIC GTest::gtest nlohmann_json::nlohmann_json)
 add_dependencies(prism_test_support prism)
 
 # The golden image rule, for the render tests and for scripts.
@@ -23,6 +23,8 @@ add_executable(prism_unit_tests
   unit/lexer_test.cpp
   unit/pragma_scanner_test.cpp
   unit/parser_test.cpp
+  unit/manifest_test.cpp
+  unit/manifest_cli_test.cpp
   unit/cli_test.cpp
   unit/content_hash_test.cpp
   unit/compile_test.cpp
@@ -70,6 +72,9 @@ if(PRISM_FUZZ)
   add_executable(prism_parser_fuzzer fuzz/parser_fuzzer.cpp)
   target_link_libraries(prism_parser_fuzzer PRIVATE prism_compiler)
   target_link_options(prism_parser_fuzzer PRIVATE -fsanitize=fuzzer)
+  add_executable(prism_manifest_fuzzer fuzz/manifest_fuzzer.cpp)
+  target_link_libraries(prism_manifest_fuzzer PRIVATE prism_manifest)
+  target_link_options(prism_manifest_fuzzer PRIVATE -fsanitize=fuzzer)
 endif()
 
 # `prism validate` over the tutorial shader and the example scenes, against the CPU reference.

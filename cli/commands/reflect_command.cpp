@@ -11,7 +11,9 @@
 #include "../command_line.h"
 #include "../diagnostics_output.h"
 #include "commands.h"
-#include "prism/compiler/manifest.h"
+#include "prism/compiler/reflection.h"
+#include "prism/manifest/manifest_reader.h"
+#include "prism/manifest/manifest_writer.h"
 
 namespace prism::cli {
 namespace {
@@ -81,35 +83,25 @@ bool readBytes(const std::string& path, std::string& bytes) {
 // The blobs of a manifest, each titled with the variants that use it.
 bool readManifest(const std::string& path, const std::string& text, std::vector<Titled>& out,
                   DiagnosticList& diagnostics) {
-  try {
-    const nlohmann::json manifest = nlohmann::json::parse(text);
-    std::map<std::string, std::vector<std::string>> users;
-    for (const auto& pass : manifest.at("passes")) {
-      for (const auto& variant : pass.at("variants")) {
-        std::string keywords;
-        for (const auto& k : variant.at("keywords")) keywords += (keywords.empty() ? "" : " ") + k.get<std::string>();
-        if (keywords.empty()) keywords = "<no keywords defined>";
-        const std::string who = "pass #" + std::to_string(pass.at("index").get<size_t>()) + " " + keywords;
-        for (const char* stage : {"vertex", "fragment"}) users[variant.at(stage).get<std::string>()].push_back(who);
-      }
+  auto parsed = manifest::parseManifest(text, path, diagnostics);
+  if (!parsed) return false;
+  std::map<std::string, std::vector<std::string>> users;
+  for (const manifest::Pass& pass : parsed->passes) {
+    for (const manifest::Variant& variant : pass.variants) {
+      std::string keywords;
+      for (const std::string& k : variant.keywords) keywords += (keywords.empty() ? "" : " ") + k;
+      if (keywords.empty()) keywords = "<no keywords defined>";
+      const std::string who = "pass #" + std::to_string(pass.index) + " " + keywords;
+      for (const std::string* hash : {&variant.vertexBlob, &variant.fragmentBlob}) users[*hash].push_back(who);
     }
-    for (const auto& [hash, blob] : manifest.at("blobs").items()) {
-      std::string error;
-      auto reflection = reflectionFromJson(blob.at("reflection"), error);
-      if (!reflection) {
-        diagnostics.error({path, 0, 0}, "blob " + hash + ": " + error);
-        return false;
-      }
-      std::string title = blob.at("file").get<std::string>() + " (" + stageName(reflection->stage) + ", " +
-                          reflection->entryPoint + ", " + std::to_string(blob.at("bytes").get<uint64_t>()) + " bytes)";
-      for (const std::string& who : users[hash]) title += "\n  used by " + who;
-      out.push_back({title, std::move(*reflection)});
-    }
-    return true;
-  } catch (const std::exception& e) {
-    diagnostics.error({path, 0, 0}, std::string("not a Prism manifest: ") + e.what());
-    return false;
   }
+  for (auto& [hash, blob] : parsed->blobs) {
+    std::string title = manifest::blobFileName(hash) + " (" + stageName(blob.reflection.stage) + ", " +
+                        blob.reflection.entryPoint + ", " + std::to_string(blob.bytes) + " bytes)";
+    for (const std::string& who : users[hash]) title += "\n  used by " + who;
+    out.push_back({title, std::move(blob.reflection)});
+  }
+  return true;
 }
 
 }  // namespace
@@ -148,7 +140,7 @@ int runReflectCommand(const std::vector<std::string>& args) {
   }
   if (parsed->has("json")) {
     nlohmann::ordered_json list = nlohmann::ordered_json::array();
-    for (const Titled& e : entries) list.push_back(reflectionJson(e.reflection));
+    for (const Titled& e : entries) list.push_back(manifest::reflectionJson(e.reflection));
     std::cout << (entries.size() == 1 ? list[0] : list).dump(2) << '\n';
   } else {
     for (size_t i = 0; i < entries.size(); ++i) {

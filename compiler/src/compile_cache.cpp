@@ -8,7 +8,8 @@
 
 #include "prism/compiler/atomic_file.h"
 #include "prism/compiler/content_hash.h"
-#include "prism/compiler/manifest.h"
+#include "prism/manifest/manifest_reader.h"
+#include "prism/manifest/manifest_writer.h"
 
 namespace fs = std::filesystem;
 
@@ -50,14 +51,10 @@ std::optional<CompileCache::Entry> CompileCache::load(const std::string& key) {
   Entry entry;
   entry.spirv.resize(spirvBytes / 4);
   std::memcpy(entry.spirv.data(), payload.data() + 8, spirvBytes);
-  std::string error;
-  try {
-    auto reflection = reflectionFromJson(nlohmann::json::parse(payload.substr(8 + spirvBytes)), error);
-    if (!reflection) return corrupt();
-    entry.reflection = std::move(*reflection);
-  } catch (const std::exception&) {
-    return corrupt();
-  }
+  DiagnosticList unread;  // a corrupt entry is counted and compiled again, not reported
+  auto reflection = manifest::parseReflection(payload.substr(8 + spirvBytes), pathOf(key), unread);
+  if (!reflection) return corrupt();
+  entry.reflection = std::move(*reflection);
   return entry;
 }
 
@@ -66,7 +63,7 @@ void CompileCache::store(const std::string& key, const Entry& entry) {
   const uint64_t spirvBytes = entry.spirv.size() * 4;
   std::memcpy(payload.data(), &spirvBytes, 8);
   payload.append(reinterpret_cast<const char*>(entry.spirv.data()), spirvBytes);
-  payload += reflectionJson(entry.reflection).dump();
+  payload += manifest::reflectionJson(entry.reflection).dump();
   const std::string path = pathOf(key);
   std::error_code ignored;
   fs::create_directories(fs::path(path).parent_path(), ignored);

@@ -20,6 +20,7 @@
 #include "prism/compiler/parallel.h"
 #include "prism/compiler/shaderlab/parser.h"
 #include "prism/compiler/variant_stripping.h"
+#include "prism/manifest/manifest_writer.h"
 
 namespace fs = std::filesystem;
 
@@ -279,26 +280,30 @@ bool parseAndExpand(const std::string& path, const CompileOptions& options, Sour
   return !diagnostics.hasErrors();
 }
 
-// A manifest pass without its variants.
-ManifestPass manifestPass(const PassVariants& pass, const std::optional<PassProgram>& program) {
-  ManifestPass entry;
+// A manifest pass without its variants, copied from the syntax tree.
+manifest::Pass manifestPass(const PassVariants& pass, const std::optional<PassProgram>& program) {
+  manifest::Pass entry;
   entry.index = pass.index;
   entry.subShader = pass.subShader;
-  entry.source = pass.pass;
+  entry.name = pass.pass->name;
+  if (const std::string* lightMode = shaderlab::findTag(pass.pass->tags, "LightMode")) entry.lightMode = *lightMode;
+  entry.tags = pass.pass->tags;
+  entry.renderState = pass.pass->state;
   entry.strippedVariants = pass.strippedVariants;
   if (!program) return entry;
   entry.vertexEntry = program->vertexEntry;
   entry.fragmentEntry = program->fragmentEntry;
   entry.target = program->target;
-  entry.keywordSpace = &pass.variants;
+  entry.keywordSpace.space = pass.variants.space;
+  entry.keywordSpace.declarations = pass.variants.declarations;
   return entry;
 }
 
 void describeManifest(const std::string& path, const CompileOptions& options, CompiledShader& out) {
-  Manifest& manifest = out.manifest;
+  auto& manifest = out.manifest;
   manifest.shader = out.ast->name;
   manifest.source = path;
-  manifest.ast = out.ast.get();
+  manifest.properties.assign(out.ast->properties.begin(), out.ast->properties.end());
   manifest.options = {optimizationLevelName(options.optimize), options.stripDebugInfo,
                       options.colorSpace == ColorSpace::Gamma ? "gamma" : "linear", options.halfPrecision};
 }
@@ -414,18 +419,18 @@ std::optional<CompiledShader> compileShader(const std::string& path, const Compi
   if (diagnostics.hasErrors()) return std::nullopt;
 
   // 6. Blobs, stage interfaces, descriptor layouts, manifest.
-  Manifest& manifest = out.manifest;
+  auto& manifest = out.manifest;
   describeManifest(path, options, out);
   for (const UniqueProgram& program : unique) {
     if (out.blobs.count(program.hash)) continue;
     out.blobs[program.hash] = program.result->spirv;
-    manifest.blobs[program.hash] = {program.hash, program.result->spirv.size() * 4, program.result->reflection};
+    manifest.blobs[program.hash] = {program.result->spirv.size() * 4, program.result->reflection};
   }
   std::vector<const StageJob*> jobOf(stageJobs.size());
   size_t nextJob = 0;
   for (size_t p = 0; p < out.passes.size(); ++p) {
     const PassVariants& pass = out.passes[p];
-    ManifestPass entry = manifestPass(pass, programs[p]);
+    auto entry = manifestPass(pass, programs[p]);
     if (!programs[p]) {
       manifest.passes.push_back(std::move(entry));
       continue;
@@ -442,6 +447,7 @@ std::optional<CompiledShader> compileShader(const std::string& path, const Compi
       }
       layouts.insert(descriptorSignature(vertex.result->reflection) + "|" +
                      descriptorSignature(fragment.result->reflection));
+      entry.keywordSpace.variants.push_back(pass.variants.variants[v]);
       entry.variants.push_back({pass.variants.variants[v].names(pass.variants.space), vertex.hash, fragment.hash});
     }
     entry.descriptorLayouts = layouts.size();
@@ -490,10 +496,12 @@ std::optional<CompiledShader> expandShaderFile(const std::string& path, const Co
   if (!parseAndExpand(path, options, files, out, programs, diagnostics)) return std::nullopt;
   describeManifest(path, options, out);
   for (size_t p = 0; p < out.passes.size(); ++p) {
-    ManifestPass entry = manifestPass(out.passes[p], programs[p]);
+    manifest::Pass entry = manifestPass(out.passes[p], programs[p]);
     if (programs[p])
-      for (const variants::VariantKey& key : out.passes[p].variants.variants)
+      for (const variants::VariantKey& key : out.passes[p].variants.variants) {
+        entry.keywordSpace.variants.push_back(key);
         entry.variants.push_back({key.names(out.passes[p].variants.space), "", ""});
+      }
     out.manifest.passes.push_back(std::move(entry));
   }
   out.dependencies = files.filesRead();
@@ -516,11 +524,11 @@ bool writeCompiledShader(const CompiledShader& shader, const std::string& output
     return false;
   };
   for (const auto& [hash, spirv] : shader.blobs)
-    if (!write(blobFileName(hash), spirvBytes(spirv))) return false;
+    if (!write(manifest::blobFileName(hash), spirvBytes(spirv))) return false;
   for (const auto& [relative, text] : shader.extraFiles)
     if (!write(relative, text)) return false;
   // The manifest goes last: once it is there, everything it names is too.
-  return write(manifestFileName(shader.manifest.source), manifestJson(shader.manifest).dump(2) + "\n");
+  return write(manifestFileName(shader.manifest.source), manifest::manifestText(shader.manifest));
 }
 
 std::optional<BuildResult> buildShader(const std::string& path, const CompileOptions& options,
@@ -565,7 +573,7 @@ std::optional<BuildResult> buildShader(const std::string& path, const CompileOpt
     // Every output with its hash: an edited or deleted output means a rebuild.
     nlohmann::ordered_json outputs = nlohmann::ordered_json::object();
     outputs[manifestFileName(path)] = fileSha(manifestPath);
-    for (const auto& [hash, spirv] : compiled->blobs) outputs[blobFileName(hash)] = hash;
+    for (const auto& [hash, spirv] : compiled->blobs) outputs[manifest::blobFileName(hash)] = hash;
     for (const auto& [file, text] : compiled->extraFiles) outputs[file] = sha256Hex(text);
     stamp["outputs"] = outputs;
     std::error_code ignored;

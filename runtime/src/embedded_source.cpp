@@ -3,10 +3,9 @@
 #include <cctype>
 #include <filesystem>
 
-#include <nlohmann/json.hpp>
-
 #include "prism/compiler/content_hash.h"
 #include "prism/compiler/source_files.h"
+#include "prism/manifest/manifest_reader.h"
 
 namespace fs = std::filesystem;
 
@@ -73,22 +72,18 @@ std::optional<ShaderToEmbed> readShaderToEmbed(const std::string& manifestPath, 
   ShaderToEmbed shader;
   shader.manifestName = fs::path(manifestPath).filename().string();
   shader.manifestJson = *text;
-  nlohmann::json manifest;
-  try {
-    manifest = nlohmann::json::parse(*text);
-    for (const auto& [hash, blob] : manifest.at("blobs").items()) {
-      const std::string file = (fs::path(manifestPath).parent_path() / blob.at("file").get<std::string>()).string();
-      auto bytes = readSourceFile(file, diagnostics);
-      if (!bytes) return std::nullopt;
-      if (sha256Hex(*bytes) != hash) {
-        diagnostics.error({file, 0, 0}, "blob does not match its hash " + hash);
-        return std::nullopt;
-      }
-      shader.blobs.emplace_back(hash, std::move(*bytes));
+  // Read in full, so a manifest the runtime could not load is refused here.
+  const auto parsed = manifest::parseManifest(*text, manifestPath, diagnostics);
+  if (!parsed) return std::nullopt;
+  for (const auto& [hash, blob] : parsed->blobs) {
+    const std::string file = (fs::path(manifestPath).parent_path() / manifest::blobFileName(hash)).string();
+    auto bytes = readSourceFile(file, diagnostics);
+    if (!bytes) return std::nullopt;
+    if (sha256Hex(*bytes) != hash) {
+      diagnostics.error({file, 0, 0}, "blob does not match its hash " + hash);
+      return std::nullopt;
     }
-  } catch (const std::exception& e) {
-    diagnostics.error({manifestPath, 0, 0}, std::string("not a Prism manifest: ") + e.what());
-    return std::nullopt;
+    shader.blobs.emplace_back(hash, std::move(*bytes));
   }
   return shader;
 }

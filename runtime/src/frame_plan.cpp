@@ -15,17 +15,8 @@ namespace {
 using math::Mat4;
 using math::Vec3;
 using math::Vec4;
-using nlohmann::json;
 
 constexpr size_t kBatchVertexLimit = 300;
-
-// UnityEngine.Rendering enums, for render state bound to properties.
-const char* const kBlendModes[] = {"Zero",     "One",      "DstColor",         "SrcColor", "OneMinusDstColor", "SrcAlpha",
-                                   "OneMinusSrcColor", "DstAlpha", "OneMinusDstAlpha", "SrcAlphaSaturate",
-                                   "OneMinusSrcAlpha"};
-const char* const kCompareFunctions[] = {"Always", "Never", "Less", "Equal", "LEqual", "Greater", "NotEqual",
-                                         "GEqual", "Always"};
-const char* const kCullModes[] = {"Off", "Front", "Back"};
 
 Vec3 linearColor(Vec3 c) { return {gammaToLinear(c.x), gammaToLinear(c.y), gammaToLinear(c.z)}; }
 
@@ -43,22 +34,15 @@ struct ResolvedMaterial {
   std::map<std::string, TextureSource> textures;
 };
 
-bool hasAttribute(const json& property, const std::string& name) {
-  for (const json& a : property.value("attributes", json::array()))
-    if (a.value("name", "") == name) return true;
-  return false;
-}
-
 // Property defaults from the shader, overridden by the material, converted
 // to linear in linear scenes (colours, and floats marked [Gamma]).
 ResolvedMaterial resolveMaterial(const scene::Scene& s, const scene::Material& m, const LoadedShader& shader) {
+  using manifest::PropertyType;
   ResolvedMaterial r;
   const bool linear = s.colorSpace == scene::ColorSpace::Linear;
-  for (const json& p : shader.properties) {
-    const std::string name = p.at("name").get<std::string>();
-    const std::string type = p.at("type").get<std::string>();
-    const json& def = p.at("default");
-    if (type == "2D" || type == "3D" || type == "Cube" || type == "2DArray" || type == "CubeArray" || type == "Any") {
+  for (const manifest::ShaderProperty& p : shader.properties) {
+    const std::string& name = p.name;
+    if (manifest::isTexture(p.type)) {
       auto given = m.textures.find(name);
       TextureSource t;
       if (given != m.textures.end() && given->second.find('.') != std::string::npos) {
@@ -66,24 +50,25 @@ ResolvedMaterial resolveMaterial(const scene::Scene& s, const scene::Material& m
         t.name = given->second;
       } else {
         t.kind = TextureSource::Kind::Default;
-        t.name = given != m.textures.end() ? given->second : def.get<std::string>();
+        t.name = given != m.textures.end() ? given->second : p.defaultTexture;
         if (t.name.empty()) t.name = "gray";
       }
       r.textures[name] = t;
-      if (!hasAttribute(p, "NoScaleOffset")) r.numbers[name + "_ST"] = {1, 1, 0, 0};
+      if (!p.hasAttribute("NoScaleOffset")) r.numbers[name + "_ST"] = {1, 1, 0, 0};
       continue;
     }
-    std::vector<double> value = def.is_array() ? def.get<std::vector<double>>() : std::vector<double>{def.get<double>()};
+    std::vector<double> value = p.defaultNumbers;
     if (auto given = m.numbers.find(name); given != m.numbers.end()) value = given->second;
-    while ((type == "Color" || type == "Vector") && value.size() < 4) value.push_back(value.size() == 3 ? 1 : 0);
-    if (linear && type == "Color" && !hasAttribute(p, "HDR"))
+    const bool vector = p.type == PropertyType::Color || p.type == PropertyType::Vector;
+    while (vector && value.size() < 4) value.push_back(value.size() == 3 ? 1 : 0);
+    if (linear && p.type == PropertyType::Color && !p.hasAttribute("HDR"))
       for (size_t i = 0; i < 3 && i < value.size(); ++i) value[i] = gammaToLinear(value[i]);
-    if (linear && hasAttribute(p, "Gamma") && value.size() == 1) value[0] = gammaToLinear(value[0]);
+    if (linear && p.hasAttribute("Gamma") && value.size() == 1) value[0] = gammaToLinear(value[0]);
     r.numbers[name] = value;
   }
   // Numbers the shader does not declare as properties (e.g. _MainTex_ST) still reach it.
   std::set<std::string> declared;
-  for (const json& p : shader.properties) declared.insert(p.at("name").get<std::string>());
+  for (const manifest::ShaderProperty& p : shader.properties) declared.insert(p.name);
   for (const auto& [name, value] : m.numbers)
     if (!declared.count(name)) r.numbers[name] = value;
   for (const auto& [name, path] : m.textures)
@@ -93,44 +78,53 @@ ResolvedMaterial resolveMaterial(const scene::Scene& s, const scene::Material& m
   return r;
 }
 
-// "[_Prop]" -> the property's number; otherwise the literal.
-std::string stateWord(const json& value, const ResolvedMaterial& material, const char* const* names, size_t count,
-                      const std::string& fallback) {
-  if (!value.is_string()) return fallback;
-  const std::string text = value.get<std::string>();
-  if (text.size() > 2 && text.front() == '[' && text.back() == ']') {
-    auto it = material.numbers.find(text.substr(1, text.size() - 2));
-    if (it == material.numbers.end() || it->second.empty()) return fallback;
-    const long index = static_cast<long>(it->second[0]);
-    return index >= 0 && static_cast<size_t>(index) < count ? names[index] : fallback;
-  }
-  return text;
+// A literal as is; `[_Prop]` by the property's number in Unity's order of the
+// enum, or `fallback` when the material has no such number or no value has it.
+template <typename E>
+E resolved(const manifest::StateValue<E>& value, const ResolvedMaterial& material, E fallback) {
+  if (!value.fromProperty()) return value.value;
+  auto it = material.numbers.find(value.property);
+  if (it == material.numbers.end() || it->second.empty()) return fallback;
+  return manifest::enumFromUnityInteger<E>(static_cast<long>(it->second[0])).value_or(fallback);
 }
 
-PipelineState resolveState(const json& state, const ResolvedMaterial& material) {
+manifest::ColorMask resolved(const manifest::StateValue<manifest::ColorMask>& value, const ResolvedMaterial& material) {
+  if (!value.fromProperty()) return value.value;
+  auto it = material.numbers.find(value.property);
+  const long bits = it == material.numbers.end() || it->second.empty() ? -1 : static_cast<long>(it->second[0]);
+  return bits >= 0 && bits <= manifest::ColorMask::kAll ? manifest::ColorMask{static_cast<uint8_t>(bits)}
+                                                         : manifest::ColorMask{};
+}
+
+template <typename E>
+E resolved(const std::optional<manifest::StateValue<E>>& value, const ResolvedMaterial& material, E fallback) {
+  return value ? resolved(*value, material, fallback) : fallback;
+}
+
+PipelineState resolveState(const manifest::RenderState& state, const ResolvedMaterial& material) {
+  using manifest::BlendFactor;
   PipelineState out;
-  const char* const onOff[] = {"Off", "On"};
-  if (state.contains("blend")) {
-    const json& b = state["blend"];
-    if (b.is_object()) {
-      out.blend.enabled = true;
-      out.blend.src = stateWord(b.value("src", json()), material, kBlendModes, 11, "One");
-      out.blend.dst = stateWord(b.value("dst", json()), material, kBlendModes, 11, "Zero");
-      out.blend.srcAlpha = b.contains("srcAlpha") ? stateWord(b["srcAlpha"], material, kBlendModes, 11, "One") : out.blend.src;
-      out.blend.dstAlpha = b.contains("dstAlpha") ? stateWord(b["dstAlpha"], material, kBlendModes, 11, "Zero") : out.blend.dst;
-      // One Zero is no blending at all.
-      if (out.blend.src == "One" && out.blend.dst == "Zero" && out.blend.srcAlpha == "One" && out.blend.dstAlpha == "Zero")
-        out.blend.enabled = false;
-    }
+  if (state.blend && !state.blend->off) {
+    const manifest::BlendState& b = *state.blend;
+    BlendFactors& f = out.blend;
+    f.enabled = true;
+    f.src = resolved(b.src, material, BlendFactor::One);
+    f.dst = resolved(b.dst, material, BlendFactor::Zero);
+    f.srcAlpha = b.srcAlpha ? resolved(*b.srcAlpha, material, BlendFactor::One) : f.src;
+    f.dstAlpha = b.dstAlpha ? resolved(*b.dstAlpha, material, BlendFactor::Zero) : f.dst;
+    // One Zero is no blending at all.
+    if (f.src == BlendFactor::One && f.dst == BlendFactor::Zero && f.srcAlpha == BlendFactor::One &&
+        f.dstAlpha == BlendFactor::Zero)
+      f.enabled = false;
   }
-  if (state.contains("blendOp")) {
-    out.blend.op = state["blendOp"].value("color", "Add");
-    out.blend.opAlpha = state["blendOp"].value("alpha", out.blend.op);
+  if (state.blendOp) {
+    out.blend.op = resolved(state.blendOp->color, material, manifest::BlendOp::Add);
+    out.blend.opAlpha = resolved(state.blendOp->alpha, material, out.blend.op);
   }
-  if (state.contains("zWrite")) out.zWrite = stateWord(state["zWrite"], material, onOff, 2, "On") != "Off";
-  if (state.contains("zTest")) out.zTest = stateWord(state["zTest"], material, kCompareFunctions, 9, "LEqual");
-  if (state.contains("cull")) out.cull = stateWord(state["cull"], material, kCullModes, 3, "Back");
-  if (state.contains("colorMask")) out.colorMask = state["colorMask"].value("mask", "RGBA");
+  out.zWrite = resolved(state.zWrite, material, manifest::OnOff::On) == manifest::OnOff::On;
+  out.zTest = resolved(state.zTest, material, manifest::CompareFunction::LEqual);
+  out.cull = resolved(state.cull, material, manifest::CullMode::Back);
+  if (state.colorMask) out.colorMask = resolved(state.colorMask->mask, material);
   return out;
 }
 
@@ -330,7 +324,7 @@ std::optional<FramePlan> planFrame(const scene::Scene& s, const std::vector<Mesh
     if (!shader) continue;
     const ResolvedMaterial material = resolveMaterial(s, object.material, *shader);
 
-    auto makeDraw = [&](const LoadedPass& pass, std::vector<std::string> keywords) -> std::optional<PlannedDraw> {
+    auto makeDraw = [&](const manifest::Pass& pass, std::vector<std::string> keywords) -> std::optional<PlannedDraw> {
       PlannedDraw draw;
       draw.objects = {objectIndex};
       draw.shader = object.material.shader;
@@ -341,7 +335,7 @@ std::optional<FramePlan> planFrame(const scene::Scene& s, const std::vector<Mesh
       auto selection = variants::selectVariant(pass.keywordSpace, keywords);
       // Built only for a missing variant, not for every draw.
       auto missingMessage = [&] {
-        return "shader '" + shader->name + "', pass " + std::to_string(pass.index) + " (" + pass.lightMode +
+        return "shader '" + shader->name + "', pass " + std::to_string(pass.index) + " (" + pass.lightMode.value_or("") +
                "): no variant for " + variants::describeKeywordNames(keywords);
       };
       if (!selection) {
@@ -374,7 +368,7 @@ std::optional<FramePlan> planFrame(const scene::Scene& s, const std::vector<Mesh
       return draw;
     };
 
-    const LoadedPass* base = shader->passWithLightMode("ForwardBase");
+    const manifest::Pass* base = shader->passWithLightMode("ForwardBase");
     if (!base) base = shader->passWithLightMode("");
     if (!base) base = shader->passWithLightMode("Always");
     if (!base) {
@@ -412,7 +406,7 @@ std::optional<FramePlan> planFrame(const scene::Scene& s, const std::vector<Mesh
     }
     plan.draws.push_back(std::move(*baseDraw));
 
-    const LoadedPass* add = shader->passWithLightMode("ForwardAdd");
+    const manifest::Pass* add = shader->passWithLightMode("ForwardAdd");
     if (!add) continue;
     for (const lighting::WeightedLight& light : lit.additive) {
       std::vector<std::string> keywords = object.material.keywords;

@@ -1,12 +1,11 @@
 #include "prism/runtime/renderer.h"
 
-#include <strings.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cctype>
 #include <cstring>
 #include <memory>
+#include <unordered_map>
 
 #include "prism/compiler/glslang_frontend.h"
 #include "prism/runtime/gpu_resources.h"
@@ -59,63 +58,104 @@ std::vector<float> vertexData(const Mesh& mesh, const Mat4* toWorld) {
   return out;
 }
 
-VkBlendFactor blendFactor(const std::string& f) {
-  static const std::map<std::string, VkBlendFactor> table = {
-      {"One", VK_BLEND_FACTOR_ONE},
-      {"Zero", VK_BLEND_FACTOR_ZERO},
-      {"SrcColor", VK_BLEND_FACTOR_SRC_COLOR},
-      {"SrcAlpha", VK_BLEND_FACTOR_SRC_ALPHA},
-      {"DstColor", VK_BLEND_FACTOR_DST_COLOR},
-      {"DstAlpha", VK_BLEND_FACTOR_DST_ALPHA},
-      {"OneMinusSrcColor", VK_BLEND_FACTOR_ONE_MINUS_SRC_COLOR},
-      {"OneMinusSrcAlpha", VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA},
-      {"OneMinusDstColor", VK_BLEND_FACTOR_ONE_MINUS_DST_COLOR},
-      {"OneMinusDstAlpha", VK_BLEND_FACTOR_ONE_MINUS_DST_ALPHA},
-      {"SrcAlphaSaturate", VK_BLEND_FACTOR_SRC_ALPHA_SATURATE}};
-  for (const auto& [name, factor] : table)
-    if (strcasecmp(name.c_str(), f.c_str()) == 0) return factor;
-  return VK_BLEND_FACTOR_ONE;
-}
-
-VkBlendOp blendOp(const std::string& op) {
-  if (strcasecmp(op.c_str(), "Sub") == 0) return VK_BLEND_OP_SUBTRACT;
-  if (strcasecmp(op.c_str(), "RevSub") == 0) return VK_BLEND_OP_REVERSE_SUBTRACT;
-  if (strcasecmp(op.c_str(), "Min") == 0) return VK_BLEND_OP_MIN;
-  if (strcasecmp(op.c_str(), "Max") == 0) return VK_BLEND_OP_MAX;
-  return VK_BLEND_OP_ADD;
-}
-
-VkCompareOp compareOp(const std::string& f) {
-  static const std::map<std::string, VkCompareOp> table = {
-      {"Less", VK_COMPARE_OP_LESS},       {"Greater", VK_COMPARE_OP_GREATER},
-      {"LEqual", VK_COMPARE_OP_LESS_OR_EQUAL}, {"GEqual", VK_COMPARE_OP_GREATER_OR_EQUAL},
-      {"Equal", VK_COMPARE_OP_EQUAL},     {"NotEqual", VK_COMPARE_OP_NOT_EQUAL},
-      {"Always", VK_COMPARE_OP_ALWAYS},   {"Never", VK_COMPARE_OP_NEVER},
-      {"Off", VK_COMPARE_OP_ALWAYS}};
-  for (const auto& [name, op] : table)
-    if (strcasecmp(name.c_str(), f.c_str()) == 0) return op;
-  return VK_COMPARE_OP_LESS_OR_EQUAL;
-}
-
-VkCullModeFlags cullMode(const std::string& c) {
-  if (strcasecmp(c.c_str(), "Off") == 0) return VK_CULL_MODE_NONE;
-  if (strcasecmp(c.c_str(), "Front") == 0) return VK_CULL_MODE_FRONT_BIT;
-  return VK_CULL_MODE_BACK_BIT;
-}
-
-VkColorComponentFlags colorMask(const std::string& mask) {
-  VkColorComponentFlags flags = 0;
-  for (char c : mask) {
-    switch (std::toupper(static_cast<unsigned char>(c))) {
-      case 'R': flags |= VK_COLOR_COMPONENT_R_BIT; break;
-      case 'G': flags |= VK_COLOR_COMPONENT_G_BIT; break;
-      case 'B': flags |= VK_COLOR_COMPONENT_B_BIT; break;
-      case 'A': flags |= VK_COLOR_COMPONENT_A_BIT; break;
-      default: break;
-    }
+VkBlendFactor blendFactor(manifest::BlendFactor factor) {
+  using F = manifest::BlendFactor;
+  switch (factor) {
+    case F::Zero: return VK_BLEND_FACTOR_ZERO;
+    case F::One: return VK_BLEND_FACTOR_ONE;
+    case F::DstColor: return VK_BLEND_FACTOR_DST_COLOR;
+    case F::SrcColor: return VK_BLEND_FACTOR_SRC_COLOR;
+    case F::OneMinusDstColor: return VK_BLEND_FACTOR_ONE_MINUS_DST_COLOR;
+    case F::SrcAlpha: return VK_BLEND_FACTOR_SRC_ALPHA;
+    case F::OneMinusSrcColor: return VK_BLEND_FACTOR_ONE_MINUS_SRC_COLOR;
+    case F::DstAlpha: return VK_BLEND_FACTOR_DST_ALPHA;
+    case F::OneMinusDstAlpha: return VK_BLEND_FACTOR_ONE_MINUS_DST_ALPHA;
+    case F::SrcAlphaSaturate: return VK_BLEND_FACTOR_SRC_ALPHA_SATURATE;
+    case F::OneMinusSrcAlpha: return VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
   }
+  return VK_BLEND_FACTOR_ONE;  // not reached: every value is handled above
+}
+
+VkBlendOp blendOp(manifest::BlendOp op) {
+  using O = manifest::BlendOp;
+  switch (op) {
+    case O::Add: return VK_BLEND_OP_ADD;
+    case O::Sub: return VK_BLEND_OP_SUBTRACT;
+    case O::RevSub: return VK_BLEND_OP_REVERSE_SUBTRACT;
+    case O::Min: return VK_BLEND_OP_MIN;
+    case O::Max: return VK_BLEND_OP_MAX;
+    default:
+      // Logical and advanced operations need device features this renderer
+      // does not enable (logicOp, VK_EXT_blend_operation_advanced): they add.
+      return VK_BLEND_OP_ADD;
+  }
+}
+
+VkCompareOp compareOp(manifest::CompareFunction function) {
+  using C = manifest::CompareFunction;
+  switch (function) {
+    case C::Disabled: return VK_COMPARE_OP_ALWAYS;  // ZTest Off
+    case C::Never: return VK_COMPARE_OP_NEVER;
+    case C::Less: return VK_COMPARE_OP_LESS;
+    case C::Equal: return VK_COMPARE_OP_EQUAL;
+    case C::LEqual: return VK_COMPARE_OP_LESS_OR_EQUAL;
+    case C::Greater: return VK_COMPARE_OP_GREATER;
+    case C::NotEqual: return VK_COMPARE_OP_NOT_EQUAL;
+    case C::GEqual: return VK_COMPARE_OP_GREATER_OR_EQUAL;
+    case C::Always: return VK_COMPARE_OP_ALWAYS;
+  }
+  return VK_COMPARE_OP_LESS_OR_EQUAL;  // not reached
+}
+
+VkCullModeFlags cullMode(manifest::CullMode cull) {
+  switch (cull) {
+    case manifest::CullMode::Off: return VK_CULL_MODE_NONE;
+    case manifest::CullMode::Front: return VK_CULL_MODE_FRONT_BIT;
+    case manifest::CullMode::Back: return VK_CULL_MODE_BACK_BIT;
+  }
+  return VK_CULL_MODE_BACK_BIT;  // not reached
+}
+
+VkColorComponentFlags colorMask(manifest::ColorMask mask) {
+  VkColorComponentFlags flags = 0;
+  if (mask.bits & manifest::ColorMask::kRed) flags |= VK_COLOR_COMPONENT_R_BIT;
+  if (mask.bits & manifest::ColorMask::kGreen) flags |= VK_COLOR_COMPONENT_G_BIT;
+  if (mask.bits & manifest::ColorMask::kBlue) flags |= VK_COLOR_COMPONENT_B_BIT;
+  if (mask.bits & manifest::ColorMask::kAlpha) flags |= VK_COLOR_COMPONENT_A_BIT;
   return flags;
 }
+
+// What a variant's pipeline depends on beyond its shaders, packed into one
+// value: resolved render state and whether the transform mirrors.
+class PipelineKey {
+ public:
+  PipelineKey(const PipelineState& s, bool mirrored) {
+    put(s.blend.enabled, 1);
+    put(static_cast<uint64_t>(s.blend.src), 4);
+    put(static_cast<uint64_t>(s.blend.dst), 4);
+    put(static_cast<uint64_t>(s.blend.srcAlpha), 4);
+    put(static_cast<uint64_t>(s.blend.dstAlpha), 4);
+    put(static_cast<uint64_t>(s.blend.op), 6);
+    put(static_cast<uint64_t>(s.blend.opAlpha), 6);
+    put(s.zWrite, 1);
+    put(static_cast<uint64_t>(s.zTest), 4);
+    put(static_cast<uint64_t>(s.cull), 2);
+    put(s.colorMask.bits, 4);
+    put(mirrored, 1);
+  }
+  bool operator==(const PipelineKey& other) const { return bits_ == other.bits_; }
+  struct Hash {
+    size_t operator()(const PipelineKey& key) const { return std::hash<uint64_t>()(key.bits_); }
+  };
+
+ private:
+  void put(uint64_t value, int width) {
+    bits_ |= value << used_;
+    used_ += width;
+  }
+  uint64_t bits_ = 0;
+  int used_ = 0;
+};
 
 // A Vulkan object destroyed with its device.
 template <typename Handle, void (*Destroy)(VkDevice, Handle, const VkAllocationCallbacks*)>
@@ -152,7 +192,7 @@ struct VariantPipeline {
   std::unique_ptr<SetLayout> sets[2];
   std::unique_ptr<PipelineLayout> layout;
   const StageReflection* reflection[2] = {nullptr, nullptr};
-  std::map<std::string, std::unique_ptr<Pipeline>> pipelines;  // by state key
+  std::unordered_map<PipelineKey, std::unique_ptr<Pipeline>, PipelineKey::Hash> pipelines;
 };
 
 class Frame {
@@ -232,7 +272,7 @@ StageReflection compileSkyStage(ShaderStage stage, std::vector<uint32_t>& spirv)
 }
 
 VariantPipeline& Frame::variantPipeline(const PlannedDraw& draw) {
-  const LoadedVariant& v = draw.pass->variants[draw.variant];
+  const manifest::Variant& v = draw.pass->variants[draw.variant];
   const std::string key = v.vertexBlob + v.fragmentBlob;
   auto it = variants_.find(key);
   if (it != variants_.end()) return it->second;
@@ -288,9 +328,7 @@ VkShaderModule Frame::module(const std::vector<uint32_t>& spirv) {
 
 VkPipeline Frame::pipelineFor(const PlannedDraw& draw, VariantPipeline& variant, bool mirrored) {
   const PipelineState& s = draw.state;
-  const std::string key = std::to_string(s.blend.enabled) + s.blend.src + s.blend.dst + s.blend.srcAlpha +
-                          s.blend.dstAlpha + s.blend.op + s.blend.opAlpha + (s.zWrite ? "w" : "-") + s.zTest + s.cull +
-                          s.colorMask + (mirrored ? "m" : "");
+  const PipelineKey key(s, mirrored);
   if (auto it = variant.pipelines.find(key); it != variant.pipelines.end()) return it->second->handle;
 
   const StageReflection& vertex = *variant.reflection[0];
@@ -632,10 +670,8 @@ void Frame::prepareSky() {
   // No vertex input, no depth test or write: the sky lies behind everything.
   PlannedDraw background;
   background.state.zWrite = false;
-  background.state.zTest = "Always";
-  background.state.cull = "Off";
-  const std::string key = "sky";
-  (void)key;
+  background.state.zTest = manifest::CompareFunction::Always;
+  background.state.cull = manifest::CullMode::Off;
   pipelineFor(background, p, false);
   sky.pipeline = std::move(p.pipelines.begin()->second);
   p.pipelines.clear();
@@ -750,13 +786,14 @@ std::optional<RenderResult> renderScene(const scene::Scene& scene, const RenderO
   stats.lights = plan->lights;
   stats.fallbacks = plan->fallbacks;
   for (const PlannedDraw& draw : plan->draws) {
-    const LoadedVariant& variant = draw.pass->variants[draw.variant];
-    ++stats.drawsPerLightMode[draw.pass->lightMode];
+    const manifest::Variant& variant = draw.pass->variants[draw.variant];
+    const std::string lightMode = draw.pass->lightMode.value_or("");
+    ++stats.drawsPerLightMode[lightMode];
     auto use = std::find_if(stats.variantsUsed.begin(), stats.variantsUsed.end(), [&](const VariantUse& u) {
       return u.shader == draw.loaded->name && u.pass == draw.pass->index && u.keywords == variant.keywords;
     });
     if (use == stats.variantsUsed.end()) {
-      stats.variantsUsed.push_back({draw.loaded->name, draw.pass->index, draw.pass->lightMode, variant.keywords, 0});
+      stats.variantsUsed.push_back({draw.loaded->name, draw.pass->index, lightMode, variant.keywords, 0});
       use = stats.variantsUsed.end() - 1;
     }
     ++use->draws;
@@ -764,10 +801,12 @@ std::optional<RenderResult> renderScene(const scene::Scene& scene, const RenderO
     for (size_t o : draw.objects) info.objects.push_back(scene.objects[o].name);
     info.shader = draw.loaded->name;
     info.pass = draw.pass->index;
-    info.lightMode = draw.pass->lightMode;
+    info.lightMode = lightMode;
     info.keywords = variant.keywords;
     info.exactVariant = draw.exactVariant;
-    info.blend = draw.state.blend.enabled ? draw.state.blend.src + " " + draw.state.blend.dst : "Off";
+    info.blend = draw.state.blend.enabled ? std::string(manifest::enumName(draw.state.blend.src)) + " " +
+                                                manifest::enumName(draw.state.blend.dst)
+                                          : "Off";
     info.zWrite = draw.state.zWrite;
     if (draw.light) info.light = scene.lights[draw.light->light].name;
     result.draws.push_back(std::move(info));

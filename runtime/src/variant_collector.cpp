@@ -27,7 +27,7 @@ std::optional<VariantCollection> collectSceneVariants(const std::vector<scene::S
         out.addMaterialKeywords(shader->name, shader->source, object.material.keywords);
     for (const PlannedDraw& draw : plan->draws)
       out.addVariant(draw.loaded->name, draw.loaded->source,
-                     {draw.pass->index, draw.pass->lightMode, draw.pass->variants[draw.variant].keywords});
+                     {draw.pass->index, draw.pass->lightMode.value_or(""), draw.pass->variants[draw.variant].keywords});
   }
   if (!ok) return std::nullopt;
   return out;

@@ -194,7 +194,7 @@ TEST(CliCompile, JsonStatsAndReflectOfManifestAndSpirv) {
   writeFile(out + "/bad.json", "{\"passes\": 3}");
   r = runPrism({"reflect", out + "/bad.json"});
   EXPECT_EQ(r.exitCode, 1);
-  EXPECT_EQ(r.err.find(out + "/bad.json: error: not a Prism manifest:"), 0u) << r.err;
+  EXPECT_EQ(r.err, out + "/bad.json: error: /format: not a Prism manifest (expected \"prism-manifest\")\n");
   std::filesystem::remove_all(out);
 }
 

@@ -10,6 +10,7 @@
 #include "prism/compiler/atomic_file.h"
 #include "prism/compiler/compile_pipeline.h"
 #include "prism/compiler/content_hash.h"
+#include "prism/manifest/manifest_writer.h"
 #include "run_command.h"
 #include "temp_dir.h"
 
@@ -49,7 +50,7 @@ TEST(Compile, TutorialHasTwoBaseAndFiveAdditiveVariants) {
   auto compiled = compileShader(source(kTutorial), baseOptions(), diagnostics);
   ASSERT_TRUE(compiled) << ::testing::PrintToString(messages(diagnostics));
   EXPECT_FALSE(diagnostics.hasErrors());
-  const Manifest& m = compiled->manifest;
+  const manifest::Manifest& m = compiled->manifest;
   ASSERT_EQ(m.passes.size(), 2u);
   EXPECT_EQ(m.passes[0].variants.size(), 2u);
   EXPECT_EQ(m.passes[1].variants.size(), 5u);
@@ -72,7 +73,7 @@ TEST(Compile, ReflectionAgreesWithSpirvCrossOnTheWrittenBlobs) {
   auto compiled = compileShader(source(kTutorial), baseOptions(), diagnostics);
   ASSERT_TRUE(compiled && writeCompiledShader(*compiled, out.str(), diagnostics));
   for (const auto& [hash, blob] : compiled->manifest.blobs) {
-    const std::string file = out.str() + "/" + blobFileName(hash);
+    const std::string file = out.str() + "/" + manifest::blobFileName(hash);
     FILE* pipe = popen(("spirv-cross '" + file + "' --reflect 2>&1").c_str(), "r");
     ASSERT_NE(pipe, nullptr);
     std::string text;
@@ -173,7 +174,7 @@ TEST(Compile, CacheHitsMissesAndCorruption) {
   ASSERT_TRUE(warm);
   EXPECT_EQ(warm->stats.compiled, 0u);
   EXPECT_EQ(warm->stats.cacheHits, 14u);
-  EXPECT_EQ(manifestJson(warm->manifest).dump(), manifestJson(cold->manifest).dump());
+  EXPECT_EQ(manifest::manifestText(warm->manifest), manifest::manifestText(cold->manifest));
   // Flip one byte in two entries and cut a third short: each is recompiled, never trusted.
   int damaged = 0;
   for (const auto& entry : fs::recursive_directory_iterator(cache.str())) {
@@ -190,7 +191,7 @@ TEST(Compile, CacheHitsMissesAndCorruption) {
   ASSERT_TRUE(repaired);
   EXPECT_EQ(repaired->stats.compiled, 3u);
   EXPECT_EQ(repaired->stats.corruptCacheEntries, 3u);
-  EXPECT_EQ(manifestJson(repaired->manifest).dump(), manifestJson(cold->manifest).dump());
+  EXPECT_EQ(manifest::manifestText(repaired->manifest), manifest::manifestText(cold->manifest));
   auto again = compileShader(source(kTutorial), options, diagnostics);
   EXPECT_EQ(again->stats.compiled, 0u);
 }

@@ -62,8 +62,8 @@ TEST(Parser, TutorialShape) {
   ASSERT_EQ(passes.size(), 2u);
   EXPECT_EQ(*findTag(passes[1].tags, "LightMode"), "ForwardAdd");
   ASSERT_TRUE(passes[1].state.blend);
-  EXPECT_EQ(passes[1].state.blend->src.text, "One");
-  EXPECT_EQ(passes[1].state.zWrite->text, "Off");
+  EXPECT_EQ(passes[1].state.blend->src.value, manifest::BlendFactor::One);
+  EXPECT_EQ(passes[1].state.zWrite->value, manifest::OnOff::Off);
   EXPECT_FALSE(passes[0].state.blend);
   ASSERT_TRUE(passes[0].program);
   EXPECT_EQ(passes[0].program->pragmas.size(), 1u);
@@ -108,10 +108,10 @@ TEST(Parser, StateInheritsFromCategoryAndSubShader) {
 })");
   const auto& passes = shader.subShaders.at(0).passes;
   ASSERT_EQ(passes.size(), 2u);
-  EXPECT_EQ(passes[0].state.cull->text, "Back");
-  EXPECT_EQ(passes[1].state.cull->text, "Front");
-  EXPECT_EQ(passes[0].state.zWrite->text, "Off");
-  EXPECT_EQ(passes[1].state.blend->dst.text, "OneMinusSrcAlpha");
+  EXPECT_EQ(passes[0].state.cull->value, manifest::CullMode::Back);
+  EXPECT_EQ(passes[1].state.cull->value, manifest::CullMode::Front);
+  EXPECT_EQ(passes[0].state.zWrite->value, manifest::OnOff::Off);
+  EXPECT_EQ(passes[1].state.blend->dst.value, manifest::BlendFactor::OneMinusSrcAlpha);
 }
 
 TEST(Parser, RenderStateForms) {
@@ -125,20 +125,20 @@ TEST(Parser, RenderStateForms) {
     AlphaToMask On
   } } })");
   const RenderState& s = shader.subShaders[0].passes[0].state;
-  EXPECT_EQ(s.blend->renderTarget->text, "1");
-  EXPECT_EQ(s.blend->srcAlpha->text, "Zero");
-  EXPECT_EQ(s.blendOp->alpha->text, "Max");
-  EXPECT_TRUE(s.zWrite->fromProperty);
-  EXPECT_EQ(s.zWrite->text, "_ZWrite");
-  EXPECT_EQ(s.zTest->text, "Always");
-  EXPECT_EQ(s.colorMask->mask.text, "RGB");
-  EXPECT_EQ(s.colorMask->renderTarget->text, "2");
-  EXPECT_EQ(s.offset->factor.text, "-1");
-  EXPECT_TRUE(s.offset->units.fromProperty);
+  EXPECT_EQ(s.blend->renderTarget->value, 1);
+  EXPECT_EQ(s.blend->srcAlpha->value, manifest::BlendFactor::Zero);
+  EXPECT_EQ(s.blendOp->alpha->value, manifest::BlendOp::Max);
+  EXPECT_TRUE(s.zWrite->fromProperty());
+  EXPECT_EQ(s.zWrite->property, "_ZWrite");
+  EXPECT_EQ(s.zTest->value, manifest::CompareFunction::Always);
+  EXPECT_EQ(manifest::colorMaskName(s.colorMask->mask.value), "RGB");
+  EXPECT_EQ(s.colorMask->renderTarget->value, 2);
+  EXPECT_EQ(s.offset->factor.value, -1);
+  EXPECT_TRUE(s.offset->units.fromProperty());
   ASSERT_EQ(s.stencil->entries.size(), 4u);
   EXPECT_EQ(s.stencil->entries[0].first, "Ref");
-  EXPECT_TRUE(s.stencil->entries[0].second.fromProperty);
-  EXPECT_EQ(s.alphaToMask->text, "On");
+  EXPECT_TRUE(std::get<manifest::StateValue<int>>(s.stencil->entries[0].second).fromProperty());
+  EXPECT_EQ(s.alphaToMask->value, manifest::OnOff::On);
 }
 
 TEST(Parser, IncludeBlocksPrependToLaterProgramsOfTheirFamily) {
@@ -202,7 +202,7 @@ TEST(Parser, UnknownCommandsWarnAndAreSkipped) {
   ASSERT_TRUE(shader);
   EXPECT_EQ(messages(diagnostics),
             std::vector<std::string>{"t.shader:2:3: warning: unknown command 'Frobnicate' in Pass is ignored"});
-  EXPECT_EQ(shader->subShaders[0].passes[0].state.zWrite->text, "Off");
+  EXPECT_EQ(shader->subShaders[0].passes[0].state.zWrite->value, manifest::OnOff::Off);
 }
 
 TEST(Parser, RecoversAndReportsSeveralErrors) {

@@ -95,8 +95,8 @@ TEST(SetChoice, TheEnabledKeywordElseNoneElseTheFirst) {
 
 std::vector<std::string> variantNames(const runtime::LoadedShader& shader) {
   std::vector<std::string> out;
-  for (const runtime::LoadedPass& pass : shader.passes)
-    for (const runtime::LoadedVariant& v : pass.variants)
+  for (const manifest::Pass& pass : shader.passes)
+    for (const manifest::Variant& v : pass.variants)
       out.push_back(std::to_string(pass.index) + ": " + variants::describeKeywordNames(v.keywords));
   return out;
 }

@@ -16,7 +16,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using math::Vec4;
-using nlohmann::json;
 
 const char* spaceName(ColorSpace s) { return s == ColorSpace::Linear ? "linear" : "gamma"; }
 scene::ColorSpace sceneSpace(ColorSpace s) {
@@ -36,23 +35,18 @@ std::string joined(const std::vector<std::string>& words) {
   return out.empty() ? "(no keywords)" : out;
 }
 
-std::vector<reference::PropertyDeclaration> declarations(const json& properties) {
+std::vector<reference::PropertyDeclaration> declarations(const std::vector<manifest::ShaderProperty>& properties) {
   std::vector<reference::PropertyDeclaration> out;
-  for (const json& p : properties) {
+  for (const manifest::ShaderProperty& p : properties) {
     reference::PropertyDeclaration d;
-    d.name = p.value("name", "");
-    d.type = p.value("type", "");
-    const json& def = p.contains("default") ? p["default"] : json();
-    if (def.is_string()) d.texture = def.get<std::string>();
-    if (def.is_number()) d.numbers = {def.get<double>()};
-    if (def.is_array())
-      for (const json& v : def)
-        if (v.is_number()) d.numbers.push_back(v.get<double>());
-    while ((d.type == "Color" || d.type == "Vector") && d.numbers.size() < 4) d.numbers.push_back(d.numbers.size() == 3 ? 1 : 0);
-    for (const json& a : p.value("attributes", json::array())) {
-      d.gamma = d.gamma || a.value("name", "") == "Gamma";
-      d.hdr = d.hdr || a.value("name", "") == "HDR";
-    }
+    d.name = p.name;
+    d.type = manifest::propertyTypeName(p.type);
+    d.texture = p.defaultTexture;
+    d.numbers = p.defaultNumbers;
+    const bool vector = p.type == manifest::PropertyType::Color || p.type == manifest::PropertyType::Vector;
+    while (vector && d.numbers.size() < 4) d.numbers.push_back(d.numbers.size() == 3 ? 1 : 0);
+    d.gamma = p.hasAttribute("Gamma");
+    d.hdr = p.hasAttribute("HDR");
     out.push_back(std::move(d));
   }
   return out;
@@ -230,13 +224,14 @@ ValidationCase Validator::runCase(const scene::Scene& scene, const std::string& 
 void Validator::exerciseEveryVariant(const ShaderUnderTest& shader) {
   const runtime::LoadedShader& s = *shader.loaded;
   const ColorSpace space = s.colorSpace == "linear" ? ColorSpace::Linear : ColorSpace::Gamma;
-  for (const runtime::LoadedPass& pass : s.passes)
-    for (const runtime::LoadedVariant& variant : pass.variants) {
-      const VariantId id{s.name, pass.index, pass.lightMode, variant.keywords};
-      auto exercise = exerciseScene(s.source, pass.lightMode, variant.keywords, sceneSpace(space), options_.width,
+  for (const manifest::Pass& pass : s.passes)
+    for (const manifest::Variant& variant : pass.variants) {
+      const std::string lightMode = pass.lightMode.value_or("");
+      const VariantId id{s.name, pass.index, lightMode, variant.keywords};
+      auto exercise = exerciseScene(s.source, lightMode, variant.keywords, sceneSpace(space), options_.width,
                                     options_.height, textures_);
       if (!exercise) {
-        report_.skipped.push_back({id, "LightMode '" + pass.lightMode + "' is not drawn by the forward renderer"});
+        report_.skipped.push_back({id, "LightMode '" + lightMode + "' is not drawn by the forward renderer"});
         continue;
       }
       ValidationCase c = runCase(exercise->scene, shader.manifestDirectory, id,

@@ -25,28 +25,6 @@ bool isOneOf(std::string_view word, std::initializer_list<std::string_view> word
   return std::any_of(words.begin(), words.end(), [&](std::string_view w) { return equalsIgnoreCase(word, w); });
 }
 
-const std::initializer_list<std::string_view> kBlendFactors = {
-    "One", "Zero", "SrcColor", "SrcAlpha", "DstColor", "DstAlpha", "OneMinusSrcColor",
-    "OneMinusSrcAlpha", "OneMinusDstColor", "OneMinusDstAlpha", "SrcAlphaSaturate"};
-const std::initializer_list<std::string_view> kBlendOps = {
-    "Add", "Sub", "RevSub", "Min", "Max", "LogicalClear", "LogicalSet", "LogicalCopy",
-    "LogicalCopyInverted", "LogicalNoop", "LogicalInvert", "LogicalAnd", "LogicalNand", "LogicalOr",
-    "LogicalNor", "LogicalXor", "LogicalEquiv", "LogicalAndReverse", "LogicalAndInverted",
-    "LogicalOrReverse", "LogicalOrInverted", "Multiply", "Screen", "Overlay", "Darken", "Lighten",
-    "ColorDodge", "ColorBurn", "HardLight", "SoftLight", "Difference", "Exclusion", "HSLHue",
-    "HSLSaturation", "HSLColor", "HSLLuminosity"};
-const std::initializer_list<std::string_view> kCompareFunctions = {
-    "Less", "Greater", "LEqual", "GEqual", "Equal", "NotEqual", "Always", "Never", "Off"};
-const std::initializer_list<std::string_view> kOnOff = {"On", "Off"};
-const std::initializer_list<std::string_view> kTrueFalse = {"True", "False", "On", "Off"};
-const std::initializer_list<std::string_view> kCullModes = {"Back", "Front", "Off"};
-const std::initializer_list<std::string_view> kStencilOps = {"Keep", "Zero", "Replace", "IncrSat",
-                                                              "DecrSat", "Invert", "IncrWrap", "DecrWrap"};
-const std::initializer_list<std::string_view> kStencilNumbers = {"Ref", "ReadMask", "WriteMask"};
-const std::initializer_list<std::string_view> kStencilCompares = {"Comp", "CompBack", "CompFront"};
-const std::initializer_list<std::string_view> kStencilOpKeys = {"Pass", "Fail", "ZFail", "PassBack",
-                                                                 "FailBack", "ZFailBack", "PassFront",
-                                                                 "FailFront", "ZFailFront"};
 // Fixed-function commands: read and skipped; they mark a pass without a
 // program as fixed-function.
 const std::initializer_list<std::string_view> kFixedFunctionCommands = {
@@ -169,8 +147,18 @@ class Parser {
   bool parsePropertyDefault(Property& property);
   void parseTags(Tags& tags);
   bool parseStateCommand(RenderState& state);
-  std::optional<StateValue> parseStateValue(std::string_view command,
-                                            std::initializer_list<std::string_view> allowed, bool numbers);
+  // A value on the command's line: `[_Prop]`, a word `isAllowed` accepts, or
+  // (with `numbers`) a number; nullopt after reporting why not.
+  struct StateToken {
+    std::string text;
+    bool fromProperty = false;
+  };
+  std::optional<StateToken> parseStateToken(std::string_view command, const std::string& expectedWords,
+                                            bool (*isAllowed)(std::string_view), bool numbers);
+  template <typename E>
+  std::optional<StateValue<E>> parseEnumState(std::string_view command);
+  std::optional<StateValue<double>> parseNumberState(std::string_view command);
+  std::optional<StateValue<int>> parseIndexState(std::string_view command);
   void parseStencil(StencilState& stencil);
   void handleProgramBlock(Includes& includes, std::optional<Program>* target);
   std::optional<double> parseNumber(std::string_view what);
@@ -551,18 +539,15 @@ void Parser::parseTags(Tags& tags) {
   advance();
 }
 
-std::optional<StateValue> Parser::parseStateValue(std::string_view command,
-                                                  std::initializer_list<std::string_view> allowed,
-                                                  bool numbers) {
-  std::string expected;
-  for (std::string_view word : allowed) expected += (expected.empty() ? "" : ", ") + std::string(word);
+std::optional<Parser::StateToken> Parser::parseStateToken(std::string_view command, const std::string& expectedWords,
+                                                         bool (*isAllowed)(std::string_view), bool numbers) {
+  std::string expected = expectedWords;
   if (numbers) expected += expected.empty() ? "a number" : ", a number";
   if (token_.location.line != commandLine_ || atEnd() || isPunct('}')) {
     error(previousEnd_, "missing value for " + std::string(command) + " (expected " + expected + " or a [_Property])");
     return std::nullopt;
   }
-  StateValue value;
-  value.location = token_.location;
+  StateToken value;
   if (isPunct('[')) {
     advance();
     if (token_.kind != TokenKind::Identifier) {
@@ -578,7 +563,7 @@ std::optional<StateValue> Parser::parseStateValue(std::string_view command,
     return value;
   }
   const bool isNumber = token_.kind == TokenKind::Number;
-  const bool isAllowedWord = token_.kind == TokenKind::Identifier && isOneOf(token_.text, allowed);
+  const bool isAllowedWord = token_.kind == TokenKind::Identifier && isAllowed && isAllowed(token_.text);
   if (!(isAllowedWord || (numbers && isNumber))) {
     error("invalid value " + describe(token_) + " for " + std::string(command) + " (expected " + expected +
           " or a [_Property])");
@@ -586,6 +571,55 @@ std::optional<StateValue> Parser::parseStateValue(std::string_view command,
   }
   value.text = token_.text;
   advance();
+  return value;
+}
+
+// Values are checked against the render-state tables (prism/manifest/render_state.h).
+template <typename E>
+std::optional<StateValue<E>> Parser::parseEnumState(std::string_view command) {
+  auto token = parseStateToken(command, manifest::enumNameList<E>(),
+                               [](std::string_view word) { return manifest::enumFromName<E>(word).has_value(); }, false);
+  if (!token) return std::nullopt;
+  StateValue<E> value;
+  if (token->fromProperty)
+    value.property = token->text;
+  else
+    value.value = *manifest::enumFromName<E>(token->text);
+  return value;
+}
+
+std::optional<StateValue<double>> Parser::parseNumberState(std::string_view command) {
+  const SourceLocation at = token_.location;
+  auto token = parseStateToken(command, "", nullptr, true);
+  if (!token) return std::nullopt;
+  StateValue<double> value;
+  if (token->fromProperty) {
+    value.property = token->text;
+    return value;
+  }
+  char* end = nullptr;
+  value.value = std::strtod(token->text.c_str(), &end);
+  if (end != token->text.c_str() + token->text.size()) {
+    error(at, "invalid value '" + token->text + "' for " + std::string(command) + " (expected a number or a [_Property])");
+    return std::nullopt;
+  }
+  return value;
+}
+
+// Render targets and stencil values: whole numbers from 0 to 255.
+std::optional<StateValue<int>> Parser::parseIndexState(std::string_view command) {
+  const SourceLocation at = token_.location;
+  auto number = parseNumberState(command);
+  if (!number) return std::nullopt;
+  StateValue<int> value;
+  value.property = number->property;
+  if (!number->fromProperty()) {
+    if (number->value != static_cast<int>(number->value) || number->value < 0 || number->value > 255) {
+      error(at, "invalid value for " + std::string(command) + " (expected a whole number from 0 to 255 or a [_Property])");
+      return std::nullopt;
+    }
+    value.value = static_cast<int>(number->value);
+  }
   return value;
 }
 
@@ -601,9 +635,9 @@ bool Parser::parseStateCommand(RenderState& state) {
                       token_.kind == TokenKind::String;
     if (word && token_.location.line == line) advance();
   };
-  auto simple = [&](std::optional<StateValue>& field, std::initializer_list<std::string_view> allowed) {
+  auto simple = [&](auto& field) {
     advance();
-    if (auto value = parseStateValue(command, allowed, false))
+    if (auto value = parseEnumState<typename std::decay_t<decltype(field)>::value_type::Value>(command))
       field = value;
     else
       recover();
@@ -617,9 +651,9 @@ bool Parser::parseStateCommand(RenderState& state) {
       state.blend = blend;
       return true;
     }
-    if (token_.kind == TokenKind::Number) blend.renderTarget = parseStateValue(command, {}, true);
-    auto src = parseStateValue("Blend", kBlendFactors, false);
-    auto dst = src ? parseStateValue("Blend", kBlendFactors, false) : std::nullopt;
+    if (token_.kind == TokenKind::Number) blend.renderTarget = parseIndexState(command);
+    auto src = parseEnumState<manifest::BlendFactor>("Blend");
+    auto dst = src ? parseEnumState<manifest::BlendFactor>("Blend") : std::nullopt;
     if (!src || !dst) {
       recover();
       return true;
@@ -628,8 +662,8 @@ bool Parser::parseStateCommand(RenderState& state) {
     blend.dst = *dst;
     if (isPunct(',')) {
       advance();
-      blend.srcAlpha = parseStateValue("Blend", kBlendFactors, false);
-      blend.dstAlpha = blend.srcAlpha ? parseStateValue("Blend", kBlendFactors, false) : std::nullopt;
+      blend.srcAlpha = parseEnumState<manifest::BlendFactor>("Blend");
+      blend.dstAlpha = blend.srcAlpha ? parseEnumState<manifest::BlendFactor>("Blend") : std::nullopt;
       if (!blend.dstAlpha) {
         recover();
         return true;
@@ -638,39 +672,37 @@ bool Parser::parseStateCommand(RenderState& state) {
     state.blend = blend;
   } else if (isWord("BlendOp")) {
     advance();
-    auto color = parseStateValue(command, kBlendOps, false);
+    auto color = parseEnumState<manifest::BlendOp>(command);
     if (!color) return recover(), true;
     BlendOpState op{*color, std::nullopt};
     if (isPunct(',')) {
       advance();
-      op.alpha = parseStateValue(command, kBlendOps, false);
+      op.alpha = parseEnumState<manifest::BlendOp>(command);
       if (!op.alpha) return recover(), true;
     }
     state.blendOp = op;
   } else if (isWord("ZWrite")) {
-    simple(state.zWrite, kOnOff);
+    simple(state.zWrite);
   } else if (isWord("ZTest")) {
-    simple(state.zTest, kCompareFunctions);
+    simple(state.zTest);
   } else if (isWord("ZClip")) {
-    simple(state.zClip, kTrueFalse);
+    simple(state.zClip);
   } else if (isWord("Cull")) {
-    simple(state.cull, kCullModes);
+    simple(state.cull);
   } else if (isWord("AlphaToMask")) {
-    simple(state.alphaToMask, kOnOff);
+    simple(state.alphaToMask);
   } else if (isWord("Conservative")) {
-    simple(state.conservative, kTrueFalse);
+    simple(state.conservative);
   } else if (isWord("ColorMask")) {
     advance();
     ColorMaskState mask;
-    mask.mask.location = token_.location;
     const std::string& t = token_.text;
-    const bool channels = token_.kind == TokenKind::Identifier && !t.empty() &&
-                          std::all_of(t.begin(), t.end(), [](char c) { return std::strchr("RGBArgba", c); });
+    const bool channels = token_.kind == TokenKind::Identifier && t != "0" && manifest::colorMaskFromName(t);
     if (channels || (token_.kind == TokenKind::Number && t == "0")) {
-      mask.mask.text = t;
+      mask.mask.value = *manifest::colorMaskFromName(t);
       advance();
-    } else if (auto value = isPunct('[') ? parseStateValue(command, {}, false) : std::nullopt) {
-      mask.mask = *value;
+    } else if (auto value = isPunct('[') ? parseStateToken(command, "", nullptr, false) : std::nullopt) {
+      mask.mask.property = value->text;
     } else {
       if (!isPunct('['))
         error("invalid value " + describe(token_) + " for ColorMask (expected 0, a combination of R, G, B, A, "
@@ -678,18 +710,18 @@ bool Parser::parseStateCommand(RenderState& state) {
       return recover(), true;
     }
     if (token_.kind == TokenKind::Number && token_.location.line == line)
-      mask.renderTarget = parseStateValue(command, {}, true);
+      mask.renderTarget = parseIndexState(command);
     state.colorMask = mask;
   } else if (isWord("Offset")) {
     advance();
-    auto factor = parseStateValue(command, {}, true);
+    auto factor = parseNumberState(command);
     if (!factor) return recover(), true;
     if (!isPunct(',') || token_.location.line != line) {
       error(previousEnd_, "Offset needs 'factor, units': expected ',' and the units");
       return true;
     }
     advance();
-    auto units = parseStateValue(command, {}, true);
+    auto units = parseNumberState(command);
     if (!units) return recover(), true;
     state.offset = OffsetState{*factor, *units};
   } else if (isWord("Stencil")) {
@@ -713,24 +745,28 @@ void Parser::parseStencil(StencilState& stencil) {
       skipUnknownCommand("Stencil");
       continue;
     }
-    const std::string key = token_.text;
-    commandLine_ = line;
-    std::optional<StateValue> value;
-    if (isOneOf(key, kStencilNumbers)) {
-      advance();
-      value = parseStateValue("Stencil " + key, {}, true);
-    } else if (isOneOf(key, kStencilCompares)) {
-      advance();
-      value = parseStateValue("Stencil " + key, kCompareFunctions, false);
-    } else if (isOneOf(key, kStencilOpKeys)) {
-      advance();
-      value = parseStateValue("Stencil " + key, kStencilOps, false);
-    } else {
+    const auto key = manifest::stencilKey(token_.text);
+    if (!key) {
       skipUnknownCommand("Stencil");
       continue;
     }
+    const std::string command = "Stencil " + token_.text;
+    commandLine_ = line;
+    advance();
+    std::optional<manifest::StencilValue> value;
+    switch (key->second) {
+      case manifest::StencilKeyKind::Number:
+        if (auto v = parseIndexState(command)) value = *v;
+        break;
+      case manifest::StencilKeyKind::Compare:
+        if (auto v = parseEnumState<manifest::CompareFunction>(command)) value = *v;
+        break;
+      case manifest::StencilKeyKind::Operation:
+        if (auto v = parseEnumState<manifest::StencilOp>(command)) value = *v;
+        break;
+    }
     if (value)
-      stencil.entries.emplace_back(key, *value);
+      stencil.entries.emplace_back(key->first, std::move(*value));
     else
       skipRestOfCommand(line);
   }

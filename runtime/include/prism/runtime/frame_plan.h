@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "prism/diagnostics/diagnostic.h"
+#include "prism/manifest/render_state.h"
 #include "prism/runtime/light_assignment.h"
 #include "prism/runtime/math.h"
 #include "prism/runtime/mesh.h"
@@ -37,24 +38,25 @@ struct TextureSource {
 
 struct BlendFactors {
   bool enabled = false;
-  std::string src = "One", dst = "Zero", srcAlpha = "One", dstAlpha = "Zero";
-  std::string op = "Add", opAlpha = "Add";
+  manifest::BlendFactor src = manifest::BlendFactor::One, dst = manifest::BlendFactor::Zero;
+  manifest::BlendFactor srcAlpha = manifest::BlendFactor::One, dstAlpha = manifest::BlendFactor::Zero;
+  manifest::BlendOp op = manifest::BlendOp::Add, opAlpha = manifest::BlendOp::Add;
 };
 
 // Render state with property references resolved from the material.
 struct PipelineState {
   BlendFactors blend;
   bool zWrite = true;
-  std::string zTest = "LEqual";
-  std::string cull = "Back";
-  std::string colorMask = "RGBA";
+  manifest::CompareFunction zTest = manifest::CompareFunction::LEqual;
+  manifest::CullMode cull = manifest::CullMode::Back;
+  manifest::ColorMask colorMask;
 };
 
 struct PlannedDraw {
   std::vector<size_t> objects;  // more than one when dynamically batched
   std::string shader;           // source path
   const LoadedShader* loaded = nullptr;
-  const LoadedPass* pass = nullptr;
+  const manifest::Pass* pass = nullptr;
   size_t variant = 0;
   bool exactVariant = true;
   std::vector<std::string> requestedKeywords;

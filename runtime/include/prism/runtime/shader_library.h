@@ -2,8 +2,8 @@
 // Shaders as the runtime sees them: a manifest's passes, their keyword space
 // for variant selection, and the SPIR-V and reflection of every blob. Loaded
 // from a manifest folder, from memory (embedded in the program), or compiled
-// on the fly from a .shader file; all go through the manifest's JSON, so the
-// paths cannot drift apart.
+// on the fly from a .shader file; all become the one typed manifest model
+// (prism/manifest), so the paths cannot drift apart.
 
 #include <cstdint>
 #include <functional>
@@ -14,30 +14,14 @@
 #include <string_view>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "prism/compiler/compile_pipeline.h"
-#include "prism/compiler/reflection.h"
 #include "prism/diagnostics/diagnostic.h"
+#include "prism/manifest/manifest.h"
 #include "prism/runtime/embedded_shaders.h"
 #include "prism/variants/expansion.h"
 #include "prism/variants/selection.h"
 
 namespace prism::runtime {
-
-struct LoadedVariant {
-  std::vector<std::string> keywords;
-  std::string vertexBlob, fragmentBlob;
-};
-
-struct LoadedPass {
-  size_t index = 0;
-  std::string name, lightMode;
-  bool hasProgram = false;  // false for fixed-function, UsePass and GrabPass passes
-  nlohmann::json renderState;  // as in the manifest; property references resolved per material
-  variants::VariantSet keywordSpace;  // variants in manifest order, for selectVariant
-  std::vector<LoadedVariant> variants;
-};
 
 struct LoadedBlob {
   std::vector<uint32_t> spirv;
@@ -49,12 +33,14 @@ struct LoadedShader {
   std::string source;      // the .shader file
   std::string colorSpace;  // what the variants were compiled for
   bool halfPrecision = false;  // compiled with 16-bit half: needs shaderFloat16
-  nlohmann::json properties;
-  std::vector<LoadedPass> passes;
+  std::vector<manifest::ShaderProperty> properties;
+  // Render state with property references resolved per material; keyword
+  // spaces with variants in manifest order, for selectVariant.
+  std::vector<manifest::Pass> passes;
   std::map<std::string, LoadedBlob> blobs;
 
   // The pass with this LightMode in the first SubShader that has one.
-  const LoadedPass* passWithLightMode(const std::string& lightMode) const;
+  const manifest::Pass* passWithLightMode(const std::string& lightMode) const;
 };
 
 // A manifest written by `prism compile`; blobs are read from beside it.

@@ -8,82 +8,30 @@
 #include <vector>
 
 #include "prism/diagnostics/diagnostic.h"
+#include "prism/manifest/manifest.h"
 #include "prism/variants/pragma.h"
 
 namespace prism::shaderlab {
 
-// `[Name(arg, arg)]` before a property, e.g. [Toggle(_FANCY)], [Gamma].
-struct PropertyAttribute {
-  std::string name;
-  std::vector<std::string> arguments;  // raw text between the commas, trimmed
-};
+using manifest::PropertyAttribute;
+using manifest::PropertyType;
+using manifest::propertyTypeName;
 
-enum class PropertyType { Color, Vector, Float, Int, Range, Texture2D, Texture2DArray, Texture3D, Cube, CubeArray, Any };
-
-const char* propertyTypeName(PropertyType type);  // as written in ShaderLab: "Color", "2D", ...
-
-struct Property {
-  std::vector<PropertyAttribute> attributes;
-  std::string name;         // _MainTex
-  std::string displayName;  // "Albedo"
-  PropertyType type = PropertyType::Float;
-  double rangeMin = 0, rangeMax = 0;  // Range(min, max)
-  std::vector<double> defaultNumbers;  // one number, or four for Color / Vector
-  std::string defaultTexture;          // "white", "bump", ... for textures
+struct Property : manifest::ShaderProperty {
   SourceLocation location;
 };
 
-// A render-state argument: a literal (`One`, `Off`, `2`) or a property
-// reference (`[_SrcBlend]`) resolved from the material later.
-struct StateValue {
-  std::string text;
-  bool fromProperty = false;
-  SourceLocation location;
-};
+// Render state is typed from the parser on (prism/manifest/render_state.h).
+using manifest::BlendOpState;
+using manifest::BlendState;
+using manifest::ColorMaskState;
+using manifest::OffsetState;
+using manifest::RenderState;
+using manifest::StateValue;
+using manifest::StencilState;
 
-struct BlendState {
-  bool off = false;
-  std::optional<StateValue> renderTarget;  // Blend N src dst
-  StateValue src, dst;
-  std::optional<StateValue> srcAlpha, dstAlpha;
-};
-
-struct BlendOpState {
-  StateValue color;
-  std::optional<StateValue> alpha;
-};
-
-struct ColorMaskState {
-  StateValue mask;
-  std::optional<StateValue> renderTarget;
-};
-
-struct OffsetState {
-  StateValue factor, units;
-};
-
-// Stencil { Ref 2 Comp Always Pass Replace ... }: each entry as written.
-struct StencilState {
-  std::vector<std::pair<std::string, StateValue>> entries;
-};
-
-// Render state as written in a Pass, SubShader or Category. Unset fields
-// inherit from the enclosing block, then take ShaderLab's defaults.
-struct RenderState {
-  std::optional<BlendState> blend;
-  std::optional<BlendOpState> blendOp;
-  std::optional<StateValue> zWrite, zTest, zClip, cull, alphaToMask, conservative;
-  std::optional<ColorMaskState> colorMask;
-  std::optional<OffsetState> offset;
-  std::optional<StencilState> stencil;
-
-  // Fields of `inner` win; the rest come from this state.
-  RenderState overriddenBy(const RenderState& inner) const;
-};
-
-using Tags = std::vector<std::pair<std::string, std::string>>;
-
-const std::string* findTag(const Tags& tags, const std::string& key);
+using manifest::Tags;
+using manifest::findTag;
 
 enum class ProgramLanguage { Cg, Hlsl, Glsl };
 

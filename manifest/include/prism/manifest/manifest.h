@@ -1,0 +1,74 @@
+#pragma once
+// The variant manifest: for one shader, its properties, its passes with render
+// state and keyword space, and per variant the content-addressed blob of each
+// stage. Blobs carry their reflection. Plain values: the compiler fills one
+// from its syntax tree, parseManifest reads one back, manifestJson writes one.
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "prism/manifest/reflection.h"
+#include "prism/manifest/render_state.h"
+#include "prism/manifest/shader_property.h"
+#include "prism/variants/expansion.h"
+
+namespace prism::manifest {
+
+using Tags = std::vector<std::pair<std::string, std::string>>;
+
+const std::string* findTag(const Tags& tags, const std::string& key);
+
+struct Blob {
+  uint64_t bytes = 0;  // of the SPIR-V; its SHA-256 is the blob's key in Manifest::blobs
+  StageReflection reflection;
+};
+
+struct Variant {
+  std::vector<std::string> keywords;
+  std::string vertexBlob, fragmentBlob;  // hashes; empty in a keyword model (nothing compiled)
+};
+
+struct Pass {
+  size_t index = 0;
+  size_t subShader = 0;
+  std::string name;
+  std::optional<std::string> lightMode;  // the LightMode tag
+  Tags tags;
+  RenderState renderState;
+  std::string vertexEntry, fragmentEntry, target;  // empty for a pass without a program
+  // Declarations and keywords; `variants` holds each variant's key, in the
+  // order of `Pass::variants`.
+  variants::VariantSet keywordSpace;
+  std::vector<Variant> variants;
+  size_t descriptorLayouts = 0;            // distinct descriptor layouts among the variants
+  std::optional<size_t> strippedVariants;  // set when built from a variant collection
+
+  bool hasProgram() const { return !vertexEntry.empty(); }  // false for fixed-function, UsePass, GrabPass
+};
+
+struct Options {
+  std::string optimize;
+  bool stripDebugInfo = false;
+  std::string colorSpace;      // "gamma" or "linear": what the variants were compiled for
+  bool halfPrecision = false;  // 16-bit half: needs shaderFloat16; written only when set
+};
+
+struct Manifest {
+  std::string shader;  // the ShaderLab name
+  std::string source;  // the .shader file
+  Options options;
+  std::vector<ShaderProperty> properties;
+  std::vector<Pass> passes;
+  std::map<std::string, Blob> blobs;  // by hash
+
+  // The pass with this LightMode ("" for none) that has a program, first in order.
+  const Pass* passWithLightMode(const std::string& lightMode) const;
+};
+
+std::string blobFileName(const std::string& hash);  // "blobs/<hash>.spv"
+
+}  // namespace prism::manifest
