@@ -79,7 +79,7 @@ void writeBuildStamp(const std::string& stampPath, const CompiledShader& compile
   // Every output with its hash: an edited or deleted output means a rebuild.
   nlohmann::ordered_json outputs = nlohmann::ordered_json::object();
   outputs[fs::path(manifestPath).filename().string()] = fileSha(manifestPath);
-  for (const auto& [hash, spirv] : compiled.blobs) outputs[blobFileName(hash)] = hash;
+  for (const auto& [hash, spirv] : compiled.blobs) outputs[manifest::blobFileName(hash)] = hash;
   for (const auto& [file, text] : compiled.extraFiles) outputs[file] = sha256Hex(text);
   stamp["outputs"] = outputs;
   std::error_code ignored;

@@ -18,6 +18,7 @@
 #include "prism/compiler/pipeline/preprocess_stages.h"
 #include "prism/compiler/pipeline/stage_jobs.h"
 #include "prism/io/atomic_file.h"
+#include "prism/manifest/manifest_writer.h"
 
 namespace fs = std::filesystem;
 
@@ -30,7 +31,7 @@ double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// The AST and passes move into `out` first: the manifest points into them.
+// The AST and passes move into `out`: the passes point into the AST.
 void keepSource(pipeline::ExpandedShader& expanded, CompiledShader& out) {
   out.ast = std::move(expanded.ast);
   out.passes = std::move(expanded.passes);
@@ -128,19 +129,19 @@ bool writeCompiledShader(const CompiledShader& shader, const std::string& output
     return writeFileAtomically((fs::path(outputDirectory) / relative).string(), content, at, diagnostics);
   };
   for (const auto& [hash, spirv] : shader.blobs)
-    if (!write(blobFileName(hash), pipeline::spirvBytes(spirv))) return false;
+    if (!write(manifest::blobFileName(hash), pipeline::spirvBytes(spirv))) return false;
   for (const auto& [relative, text] : shader.extraFiles)
     if (!write(relative, text)) return false;
   // The manifest goes last: once it is there, everything it names is too.
-  std::string manifest;
+  std::string text;
   try {
-    manifest = manifestJson(shader.manifest).dump(2) + "\n";
+    text = manifest::manifestText(shader.manifest);
   } catch (const nlohmann::json::exception& e) {
     // A name that is not UTF-8 (a file name, say) cannot be JSON text.
     diagnostics.error({shader.manifest.source, 0, 0}, std::string("cannot write the manifest: ") + e.what());
     return false;
   }
-  return write(manifestFileName(shader.manifest.source), manifest);
+  return write(manifestFileName(shader.manifest.source), text);
 }
 
 std::optional<BuildResult> buildShader(const std::string& path, const CompileOptions& options,

@@ -2,35 +2,40 @@
 
 namespace prism::pipeline {
 
-Manifest assembleManifest(const ManifestInputs& inputs) {
-  Manifest manifest;
-  manifest.shader = inputs.ast.name;
-  manifest.source = inputs.path;
-  manifest.ast = &inputs.ast;
+manifest::Manifest assembleManifest(const ManifestInputs& inputs) {
+  manifest::Manifest out;
+  out.shader = inputs.ast.name;
+  out.source = inputs.path;
+  out.properties.assign(inputs.ast.properties.begin(), inputs.ast.properties.end());
   const CompileOptions& options = inputs.options;
-  manifest.options = {optimizationLevelName(options.optimize), options.stripDebugInfo,
+  out.options = {optimizationLevelName(options.optimize), options.stripDebugInfo,
                       colorSpaceName(options.colorSpace), options.halfPrecision};
   for (size_t p = 0; p < inputs.passes.size(); ++p) {
     const PassVariants& pass = inputs.passes[p];
-    ManifestPass entry;
+    manifest::Pass entry;
     entry.index = pass.index;
     entry.subShader = pass.subShader;
-    entry.source = pass.pass;
+    entry.name = pass.pass->name;
+    if (const std::string* lightMode = shaderlab::findTag(pass.pass->tags, "LightMode")) entry.lightMode = *lightMode;
+    entry.tags = pass.pass->tags;
+    entry.renderState = pass.pass->state;
     entry.strippedVariants = pass.strippedVariants;
     if (const std::optional<PassProgram>& program = inputs.programs[p]) {
       entry.vertexEntry = program->vertexEntry;
       entry.fragmentEntry = program->fragmentEntry;
       entry.target = program->target;
-      entry.keywordSpace = &pass.variants;
+      entry.keywordSpace.space = pass.variants.space;
+      entry.keywordSpace.declarations = pass.variants.declarations;
+      // Linked variants are in the order of the pass's variant keys.
+      entry.keywordSpace.variants = pass.variants.variants;
       for (const LinkedVariant& v : inputs.linked[p].variants)
         entry.variants.push_back({v.keywords, v.vertexBlob, v.fragmentBlob});
       entry.descriptorLayouts = inputs.linked[p].descriptorLayouts;
     }
-    manifest.passes.push_back(std::move(entry));
+    out.passes.push_back(std::move(entry));
   }
-  for (const auto& [hash, blob] : inputs.blobs)
-    manifest.blobs[hash] = {hash, blob.spirv.size() * 4, blob.reflection};
-  return manifest;
+  for (const auto& [hash, blob] : inputs.blobs) out.blobs[hash] = {blob.spirv.size() * 4, blob.reflection};
+  return out;
 }
 
 }  // namespace prism::pipeline

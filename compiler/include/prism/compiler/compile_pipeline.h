@@ -29,7 +29,7 @@
 #include <vector>
 
 #include "prism/compiler/compile_options.h"
-#include "prism/compiler/manifest.h"
+#include "prism/manifest/manifest.h"
 #include "prism/compiler/shader_variants.h"
 #include "prism/diagnostics/diagnostic.h"
 
@@ -50,9 +50,9 @@ struct CompileStats {
 };
 
 struct CompiledShader {
-  std::unique_ptr<shaderlab::Shader> ast;  // the manifest points into it and into `passes`
+  std::unique_ptr<shaderlab::Shader> ast;  // `passes` point into it
   std::vector<PassVariants> passes;
-  Manifest manifest;
+  manifest::Manifest manifest;
   std::map<std::string, std::vector<uint32_t>> blobs;  // by hash
   std::map<std::string, std::string> extraFiles;       // "blobs/<hash>.glsl" -> text
   std::set<std::string> dependencies;                  // the .shader file and every file it includes
