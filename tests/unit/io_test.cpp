@@ -69,17 +69,22 @@ TEST(ReadFile, UnreadableFileSaysWhy) {
   EXPECT_EQ(readError(path), "cannot open file: Permission denied");
 }
 
+// The message of the error writeFileAtomically reports at the file, "" when it succeeds.
+std::string writeError(const std::string& path, const std::string& content) {
+  DiagnosticList diagnostics;
+  const bool written = writeFileAtomically(path, content, {path, 0, 0}, diagnostics);
+  EXPECT_EQ(written, !diagnostics.hasErrors());
+  return diagnostics.empty() ? "" : diagnostics.items()[0].message;
+}
+
 TEST(AtomicFile, FullDeviceIsAnErrorWithTheReason) {
-  std::string error;
-  EXPECT_FALSE(writeFileAtomically("/dev/full", std::string(1 << 16, 'x'), error));
-  EXPECT_EQ(error, "cannot write '/dev/full': No space left on device");
+  EXPECT_EQ(writeError("/dev/full", std::string(1 << 16, 'x')), "cannot write '/dev/full': No space left on device");
 }
 
 TEST(AtomicFile, MissingFolderIsAnErrorWithTheReason) {
   test::TempDir dir;
-  std::string error;
   const std::string path = dir.str() + "/no/such/folder/out.json";
-  EXPECT_FALSE(writeFileAtomically(path, "{}", error));
+  const std::string error = writeError(path, "{}");
   EXPECT_EQ(error.rfind("cannot create '" + path + ".tmp-", 0), 0u) << error;
   EXPECT_NE(error.find(": No such file or directory"), std::string::npos) << error;
 }
@@ -99,8 +104,7 @@ TEST(AtomicFile, RemovesTemporaryFilesOfEndedRunsAndKeepsLiveOnes) {
   const std::string live = target + ".tmp-" + std::to_string(getppid()) + "-3";
   const std::string other = dir.str() + "/notes.tmp-x";
   for (const std::string& f : {stale, live, other}) std::ofstream(f) << "partial";
-  std::string error;
-  ASSERT_TRUE(writeFileAtomically(target, "{}", error)) << error;
+  ASSERT_EQ(writeError(target, "{}"), "");
   EXPECT_FALSE(fs::exists(stale));
   EXPECT_TRUE(fs::exists(live));
   EXPECT_TRUE(fs::exists(other));
