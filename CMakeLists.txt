@@ -34,15 +34,18 @@ find_package(nlohmann_json 3.10 REQUIRED)
 
 add_subdirectory(diagnostics)
 add_subdirectory(variants)
+add_subdirectory(manifest)
 add_subdirectory(compiler)
+# prism_add_shaders() in this tree too: with the prism built here, and for the
+# runtime's own shaders with prism_bootstrap (runtime/CMakeLists.txt).
+include(cmake/PrismShaders.cmake)
 add_subdirectory(runtime)
+add_subdirectory(tools)
 add_subdirectory(reference)
 add_subdirectory(validation)
 add_subdirectory(cli)
 add_subdirectory(bench)
 
-# prism_add_shaders() in this tree too, with the prism built here.
-include(cmake/PrismShaders.cmake)
 include(cmake/PrismInstall.cmake)
 
 if(PRISM_BUILD_TESTS)

@@ -1,26 +1,35 @@
 # `cmake --install`: the prism executable, the libraries and their headers,
-# the shader library and a package config, so that another project's
-# find_package(Prism CONFIG) gets Prism::runtime, Prism::compiler,
-# Prism::prism and prism_add_shaders().
+# the shader library and a package config. find_package(Prism CONFIG) gives
+# Prism::runtime (with diagnostics, variants and manifest), Prism::prism and
+# prism_add_shaders(); COMPONENTS compiler adds Prism::compiler and
+# Prism::tools, and only then are glslang, SPIRV-Tools and SPIRV-Cross looked
+# for. prism_reference, prism_validation, prism_embed and the CLI libraries
+# are private to this build: the prism executable carries them.
 
 include(CMakePackageConfigHelpers)
 
 set(PRISM_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/Prism CACHE STRING
     "Where the package config goes, relative to the prefix")
 
-install(TARGETS prism prism_runtime prism_compiler prism_variants prism_diagnostics
+install(TARGETS prism prism_runtime prism_manifest prism_variants prism_diagnostics
   EXPORT PrismTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-foreach(module IN ITEMS diagnostics variants compiler runtime)
+install(TARGETS prism_compiler prism_tools
+  EXPORT PrismCompilerTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+foreach(module IN ITEMS diagnostics variants manifest compiler runtime tools)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
-# The installed prism looks for it at <bin>/../share/prism/shaderlib.
+# The installed prism looks for it at <bin>/../share/prism/shaderlib; other
+# programs get its place from the package (Prism_SHADERLIB_DIR).
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/shaderlib/ DESTINATION ${CMAKE_INSTALL_DATADIR}/prism/shaderlib
   FILES_MATCHING PATTERN "*.cginc")
 
 install(EXPORT PrismTargets NAMESPACE Prism:: DESTINATION ${PRISM_INSTALL_CMAKEDIR})
+install(EXPORT PrismCompilerTargets NAMESPACE Prism:: DESTINATION ${PRISM_INSTALL_CMAKEDIR})
 set(PRISM_SHADERLIB_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/prism/shaderlib)
 configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/PrismConfig.cmake.in
   ${PROJECT_BINARY_DIR}/PrismConfig.cmake

@@ -6,6 +6,7 @@
 #     [INCLUDE_DIRS dir...]                prism compile -I, searched after each shader's own folder
 #     [COLLECTION file]                    prism compile --collection: only the variants it lists
 #     [OPTIMIZE none|size|performance]     prism compile --optimize (default performance)
+#     [COLOR_SPACE gamma|linear]           prism compile --color-space (default gamma)
 #     [OUTPUT_DIR dir]                     default ${CMAKE_CURRENT_BINARY_DIR}/prism/<target>
 #     [EMBED])                             also link the results into <target> as data
 #
@@ -19,7 +20,10 @@
 # Prism::runtime.
 #
 # Works with an installed Prism (find_package(Prism)) and inside Prism's own
-# build, where Prism::prism is the prism built there. PRISM_SHADER_CACHE_DIR
+# build, where Prism::prism is the prism built there. PRISM_SHADER_TOOL, when
+# set, names another executable with prism's compile and embed commands (Prism's
+# build compiles the runtime's own shaders with prism_bootstrap, since prism
+# links the runtime). PRISM_SHADER_CACHE_DIR
 # (default ${CMAKE_BINARY_DIR}/prism-cache) is the compile cache, which also
 # keeps the stamps that make a rerun with unchanged inputs a no-op.
 
@@ -45,7 +49,7 @@ function(_prism_shaders_driver_name target out)
 endfunction()
 
 function(prism_add_shaders target)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "EMBED" "COLLECTION;OPTIMIZE;OUTPUT_DIR" "SHADERS;INCLUDE_DIRS")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "EMBED" "COLLECTION;OPTIMIZE;COLOR_SPACE;OUTPUT_DIR" "SHADERS;INCLUDE_DIRS")
   if(NOT TARGET ${target})
     _prism_shaders_fail(${target} "'${target}' is not a target: create it first (add_executable, add_library or add_custom_target)")
   endif()
@@ -63,7 +67,16 @@ function(prism_add_shaders target)
   elseif(NOT arg_OPTIMIZE MATCHES "^(none|size|performance)$")
     _prism_shaders_fail(${target} "OPTIMIZE is none, size or performance, got '${arg_OPTIMIZE}'")
   endif()
-  if(NOT TARGET Prism::prism)
+  if(NOT DEFINED arg_COLOR_SPACE)
+    set(arg_COLOR_SPACE gamma)
+  elseif(NOT arg_COLOR_SPACE MATCHES "^(gamma|linear)$")
+    _prism_shaders_fail(${target} "COLOR_SPACE is gamma or linear, got '${arg_COLOR_SPACE}'")
+  endif()
+  if(DEFINED PRISM_SHADER_TOOL)
+    set(tool ${PRISM_SHADER_TOOL})
+  elseif(TARGET Prism::prism)
+    set(tool Prism::prism)
+  else()
     _prism_shaders_fail(${target} "there is no Prism::prism executable: call find_package(Prism CONFIG REQUIRED) first")
   endif()
   if(arg_EMBED)
@@ -89,6 +102,9 @@ function(prism_add_shaders target)
   endif()
 
   set(options --optimize ${arg_OPTIMIZE} --cache "${cache}")
+  if(arg_COLOR_SPACE STREQUAL "linear")
+    list(APPEND options --color-space linear)
+  endif()
   foreach(dir IN LISTS arg_INCLUDE_DIRS)
     get_filename_component(dir "${dir}" ABSOLUTE)
     list(APPEND options -I "${dir}")
@@ -121,9 +137,9 @@ function(prism_add_shaders target)
     endif()
     add_custom_command(
       OUTPUT "${manifest}"
-      COMMAND Prism::prism compile "${shader}" -o "${out}" ${options} --depfile "${manifest}.d"
+      COMMAND ${tool} compile "${shader}" -o "${out}" ${options} --depfile "${manifest}.d"
       ${mark}
-      DEPENDS "${shader}" ${collection} Prism::prism
+      DEPENDS "${shader}" ${collection} ${tool}
       DEPFILE "${manifest}.d"
       COMMENT "Compiling shader ${stem}"
       VERBATIM)
@@ -142,13 +158,17 @@ function(prism_add_shaders target)
     add_custom_command(
       OUTPUT "${source}" "${header}"
       COMMAND "${CMAKE_COMMAND}" -E make_directory "${out}/embed"
-      COMMAND Prism::prism embed ${manifests} -o "${source}" --header "${header}" --function ${function}
-      DEPENDS ${manifests} Prism::prism
+      COMMAND ${tool} embed ${manifests} -o "${source}" --header "${header}" --function ${function}
+      DEPENDS ${manifests} ${tool}
       COMMENT "Embedding shaders in ${target}"
       VERBATIM)
     target_sources(${target} PRIVATE "${source}" "${header}")
     target_include_directories(${target} PRIVATE "${out}/embed")
-    target_link_libraries(${target} PRIVATE Prism::runtime)
+    # The runtime's own embedded shaders need no link to itself.
+    get_target_property(runtime Prism::runtime ALIASED_TARGET)
+    if(NOT runtime STREQUAL target)
+      target_link_libraries(${target} PRIVATE Prism::runtime)
+    endif()
     set_property(TARGET ${target} PROPERTY PRISM_EMBEDDED TRUE)
   endif()
 endfunction()

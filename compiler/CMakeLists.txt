@@ -14,9 +14,7 @@ add_library(prism_compiler
   src/shaderlab/pragma_scanner.cpp
   src/shader_variants.cpp
   src/shaderlab_json.cpp
-  src/atomic_file.cpp
   src/depfile.cpp
-  src/content_hash.cpp
   src/source_files.cpp
   src/program_pragmas.cpp
   src/glslang_frontend.cpp
@@ -32,12 +30,12 @@ target_include_directories(prism_compiler PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(prism_compiler PROPERTIES EXPORT_NAME compiler)
 add_library(Prism::compiler ALIAS prism_compiler)
+target_compile_features(prism_compiler PUBLIC cxx_std_17)
 target_compile_definitions(prism_compiler PRIVATE
   ENABLE_HLSL
-  PRISM_VERSION="${PROJECT_VERSION}"
-  PRISM_SHADERLIB_DIR="${PROJECT_SOURCE_DIR}/shaderlib")
+  PRISM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(prism_compiler
-  PUBLIC prism_variants prism_diagnostics nlohmann_json::nlohmann_json Threads::Threads
+  PUBLIC prism_manifest prism_variants prism_diagnostics nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE $<BUILD_INTERFACE:prism_warnings>
           glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits glslang::HLSL
           SPIRV-Tools-opt SPIRV-Tools-static

@@ -1,5 +1,7 @@
-# The renderer and its scene model. Vulkan comes through the loader
-# (libvulkan); lavapipe is the default device.
+# The renderer a game links, and its scene model. Vulkan comes through the
+# loader (libvulkan); lavapipe is the default device. No compiler: shaders
+# arrive compiled (embedded or as manifests), or from a ShaderProvider that
+# tools pass in (tools/).
 find_package(Vulkan REQUIRED)
 
 add_library(prism_runtime
@@ -13,19 +15,35 @@ add_library(prism_runtime
   src/scene_loader.cpp
   src/light_assignment.cpp
   src/spherical_harmonics.cpp
+  src/manifest_reader.cpp
   src/shader_library.cpp
   src/procedural_sky.cpp
   src/frame_plan.cpp
   src/uniform_writer.cpp
+  src/descriptors.cpp
+  src/vertex_layout.cpp
+  src/state_translation.cpp
+  src/pipeline_key.cpp
+  src/pipeline_cache.cpp
+  src/texture_cache.cpp
+  src/frame_resources.cpp
+  src/sky_pass.cpp
+  src/frame_stats.cpp
   src/renderer.cpp
   src/image_compare.cpp
-  src/embedded_source.cpp
-  src/variant_collector.cpp
 )
 target_include_directories(prism_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(prism_runtime PROPERTIES EXPORT_NAME runtime)
 add_library(Prism::runtime ALIAS prism_runtime)
+target_compile_features(prism_runtime PUBLIC cxx_std_17)
 target_link_libraries(prism_runtime
-  PUBLIC prism_compiler prism_diagnostics Vulkan::Vulkan
+  PUBLIC prism_manifest prism_variants prism_diagnostics Vulkan::Vulkan
   PRIVATE $<BUILD_INTERFACE:prism_warnings>)
+
+# The runtime's own shaders (the procedural sky) are build outputs, embedded
+# like a game's. prism links the runtime, so prism_bootstrap (cli/: compile and
+# embed, linking the compiler but not the runtime) builds them.
+set(PRISM_SHADER_TOOL prism_bootstrap)
+prism_add_shaders(prism_runtime SHADERS shaders/ProceduralSky.shader EMBED)
+unset(PRISM_SHADER_TOOL)

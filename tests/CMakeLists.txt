@@ -66,6 +66,16 @@ add_test(NAME cmake.consumer
           ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/examples/cmake-consumer $<TARGET_FILE:prism_compare_golden>)
 set_tests_properties(cmake.consumer PROPERTIES LABELS cmake TIMEOUT 600)
 
+# A program that links only the runtime carries no shader compiler (the
+# consumer above is checked the same way, installed); the check must see one
+# where there is one (prism_bootstrap links the compiler).
+add_test(NAME link.runtime_only_has_no_compiler
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake/no_compiler_symbols.sh $<TARGET_FILE:prism_render_bench>)
+add_test(NAME link.compiler_symbols_are_found
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake/no_compiler_symbols.sh $<TARGET_FILE:prism_bootstrap>)
+set_tests_properties(link.runtime_only_has_no_compiler link.compiler_symbols_are_found PROPERTIES LABELS link)
+set_tests_properties(link.compiler_symbols_are_found PROPERTIES WILL_FAIL TRUE)
+
 if(PRISM_FUZZ)
   add_executable(prism_parser_fuzzer fuzz/parser_fuzzer.cpp)
   target_link_libraries(prism_parser_fuzzer PRIVATE prism_compiler)
@@ -81,6 +91,6 @@ gtest_discover_tests(prism_validation_tests TEST_PREFIX "validation." DISCOVERY_
 # Numerical stability at the extremes: the tutorial shader over a sweep of
 # distances, intensities, ranges, spot angles and degenerate geometry.
 add_executable(prism_stability_tests stability/stability_test.cpp)
-target_link_libraries(prism_stability_tests PRIVATE prism_runtime prism_reference prism_test_support GTest::gtest_main prism_warnings)
+target_link_libraries(prism_stability_tests PRIVATE prism_compiler prism_runtime prism_reference prism_test_support GTest::gtest_main prism_warnings)
 gtest_discover_tests(prism_stability_tests TEST_PREFIX "stability." DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS stability)

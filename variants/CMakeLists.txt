@@ -16,4 +16,5 @@ target_include_directories(prism_variants PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(prism_variants PROPERTIES EXPORT_NAME variants)
 add_library(Prism::variants ALIAS prism_variants)
+target_compile_features(prism_variants PUBLIC cxx_std_17)
 target_link_libraries(prism_variants PUBLIC prism_diagnostics PRIVATE $<BUILD_INTERFACE:prism_warnings>)

@@ -14,9 +14,10 @@
 #include <vector>
 
 #include "accuracy_plot.h"
-#include "prism/compiler/source_files.h"
 #include "prism/reference/reference_comparison.h"
 #include "prism/runtime/renderer.h"
+#include "prism/tools/compiling_shader_provider.h"
+#include "timed_frames.h"
 
 using namespace prism;
 using math::Vec3;
@@ -122,16 +123,21 @@ std::optional<Row> measure(const scene::Scene& base, const Configuration& c, int
   scene::Scene s = base;
   s.pixelLightCount = c.pixelLights;
   s.vertexLightCount = c.vertexLights;
+  CompileOptions compile;
+  compile.includes.shaderlibDir = PRISM_BUILD_TREE_SHADERLIB_DIR;
+  compile.halfPrecision = c.halfPrecision;
+  tools::CompilingShaderProvider compiler(compile);
+  runtime::RendererOptions setup;
+  setup.shaders.provider = &compiler;
+  setup.device.validation = false;  // timing without the layers
+  runtime::Renderer renderer(setup);
   runtime::RenderOptions options;
-  options.compile.includes.shaderlibDir = IncludeResolver::defaultShaderlibDir();
   options.floatTarget = true;
-  options.timedFrames = frames;
   options.falloffTableSize = c.falloffSize;
   options.falloffPrecision = c.falloffPrecision;
-  options.compile.halfPrecision = c.halfPrecision;
-  options.device.validation = false;  // timing without the layers
   DiagnosticList diagnostics;
-  auto result = runtime::renderScene(s, options, diagnostics);
+  std::vector<double> frameSeconds;
+  auto result = bench::renderTimed(renderer, s, options, frames, frameSeconds, diagnostics);
   if (!result) {
     for (const Diagnostic& d : diagnostics) std::fprintf(stderr, "%s\n", formatDiagnostic(d).c_str());
     return std::nullopt;
@@ -139,7 +145,7 @@ std::optional<Row> measure(const scene::Scene& base, const Configuration& c, int
   Row r;
   r.configuration = c.name;
   r.drawCalls = result->stats.drawCalls;
-  r.frameSeconds = result->frameSeconds;
+  r.frameSeconds = frameSeconds;
   if (truth) r.error = reference::compareWithReference(result->image, *truth, {1, true}).metrics;
   return r;
 }

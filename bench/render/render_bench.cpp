@@ -4,6 +4,9 @@
 // baseline rendered in the same run, since these machines are noisy.
 //
 //   build/bin/prism_render_bench [examples/scenes] [frames]
+//
+// It links the runtime only, as a game does: the tutorial shader is compiled
+// by the build (bench/CMakeLists.txt) for each colour space.
 
 #include <algorithm>
 #include <cstdio>
@@ -11,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "prism/compiler/source_files.h"
 #include "prism/runtime/renderer.h"
+#include "timed_frames.h"
 
 namespace fs = std::filesystem;
 using namespace prism;
@@ -26,17 +29,17 @@ struct Timing {
 
 std::optional<Timing> timeScene(scene::Scene s, int frames) {
   s.width = s.height = 512;
-  runtime::RenderOptions options;
-  options.compile.includes.shaderlibDir = IncludeResolver::defaultShaderlibDir();
-  options.compile.cacheDirectory = std::nullopt;
-  options.timedFrames = frames;
+  runtime::RendererOptions setup;
+  setup.shaders.manifestDirectory =
+      s.colorSpace == scene::ColorSpace::Linear ? PRISM_BENCH_LINEAR_MANIFESTS : PRISM_BENCH_GAMMA_MANIFESTS;
+  runtime::Renderer renderer(setup);
   DiagnosticList diagnostics;
-  auto result = runtime::renderScene(s, options, diagnostics);
+  std::vector<double> t;
+  auto result = bench::renderTimed(renderer, s, {}, frames, t, diagnostics);
   if (!result) {
     for (const Diagnostic& d : diagnostics) std::fprintf(stderr, "%s\n", formatDiagnostic(d).c_str());
     return std::nullopt;
   }
-  std::vector<double> t = result->frameSeconds;
   std::sort(t.begin(), t.end());
   return Timing{t[t.size() / 2], result->stats.drawCalls};
 }

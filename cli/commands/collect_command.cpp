@@ -5,9 +5,10 @@
 
 #include "../command_line.h"
 #include "../diagnostics_output.h"
+#include "../shaderlib_location.h"
 #include "commands.h"
-#include "prism/compiler/atomic_file.h"
-#include "prism/runtime/variant_collector.h"
+#include "prism/diagnostics/atomic_file.h"
+#include "prism/tools/variant_collector.h"
 
 namespace prism::cli {
 namespace {
@@ -60,13 +61,13 @@ int runCollectCommand(const std::vector<std::string>& args) {
     options.expansion.maxVariants = *n;
   }
   options.includes.includeDirs = parsed->values("I");
-  options.includes.shaderlibDir = IncludeResolver::defaultShaderlibDir();
+  options.includes.shaderlibDir = bundledShaderlibDir();
   DiagnosticList diagnostics;
   std::vector<scene::Scene> scenes;
   for (const std::string& path : parsed->positional)
     if (auto scene = scene::loadScene(path, diagnostics)) scenes.push_back(std::move(*scene));
   std::optional<VariantCollection> collection;
-  if (!diagnostics.hasErrors()) collection = runtime::collectSceneVariants(scenes, options, diagnostics);
+  if (!diagnostics.hasErrors()) collection = tools::collectSceneVariants(scenes, options, diagnostics);
   std::string why;
   const std::string text = collection ? collectionJson(*collection).dump(2) + "\n" : "";
   if (collection && !diagnostics.hasErrors() && !writeFileAtomically(*output, text, why))

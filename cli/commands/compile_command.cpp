@@ -9,8 +9,9 @@
 
 #include "../command_line.h"
 #include "../diagnostics_output.h"
+#include "../shaderlib_location.h"
 #include "commands.h"
-#include "prism/compiler/atomic_file.h"
+#include "prism/diagnostics/atomic_file.h"
 #include "prism/compiler/compile_cache.h"
 #include "prism/compiler/compile_pipeline.h"
 #include "prism/compiler/depfile.h"
@@ -98,7 +99,7 @@ int runCompileCommand(const std::vector<std::string>& args) {
 
   CompileOptions options;
   options.includes.includeDirs = parsed->values("I");
-  options.includes.shaderlibDir = IncludeResolver::defaultShaderlibDir();
+  options.includes.shaderlibDir = bundledShaderlibDir();
   if (auto text = parsed->value("j") ? parsed->value("j") : parsed->value("jobs")) {
     auto n = parseCount(*text);
     if (!n || *n == 0 || *n > 1024) return usageError("--jobs needs a whole number from 1 to 1024, got '" + *text + "'");

@@ -6,8 +6,8 @@
 #include "../command_line.h"
 #include "../diagnostics_output.h"
 #include "commands.h"
-#include "prism/compiler/atomic_file.h"
-#include "prism/runtime/embedded_source.h"
+#include "prism/diagnostics/atomic_file.h"
+#include "prism/tools/embedded_source.h"
 
 namespace prism::cli {
 namespace {
@@ -49,18 +49,18 @@ int runEmbedCommand(const std::vector<std::string>& args) {
   if (!output) return usage("no output file: give -o OUT.cpp");
   const auto function = parsed->value("function");
   if (!function) return usage("no function name: give --function NAME");
-  if (!runtime::isQualifiedCppName(*function))
+  if (!tools::isQualifiedCppName(*function))
     return usage("--function needs a C++ name such as my::shaders, got '" + *function + "'");
   DiagnosticsFormat format = DiagnosticsFormat::Text;
   if (auto text = parsed->value("diagnostics-format"))
     if (!parseDiagnosticsFormat(*text, format)) return usage("--diagnostics-format is text or json, got '" + *text + "'");
 
   DiagnosticList diagnostics;
-  std::vector<runtime::ShaderToEmbed> shaders;
+  std::vector<tools::ShaderToEmbed> shaders;
   for (const std::string& manifest : parsed->positional)
-    if (auto shader = runtime::readShaderToEmbed(manifest, diagnostics)) shaders.push_back(std::move(*shader));
+    if (auto shader = tools::readShaderToEmbed(manifest, diagnostics)) shaders.push_back(std::move(*shader));
   if (!diagnostics.hasErrors()) {
-    const runtime::EmbeddedSource generated = runtime::generateEmbeddedSource(shaders, *function);
+    const tools::EmbeddedSource generated = tools::generateEmbeddedSource(shaders, *function);
     std::string why;
     if (const auto header = parsed->value("header"); header && !writeFileAtomically(*header, generated.header, why))
       diagnostics.error({*header, 0, 0}, why);

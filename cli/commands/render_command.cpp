@@ -7,9 +7,11 @@
 
 #include "../command_line.h"
 #include "../diagnostics_output.h"
+#include "../shaderlib_location.h"
 #include "commands.h"
-#include "prism/compiler/atomic_file.h"
+#include "prism/diagnostics/atomic_file.h"
 #include "prism/runtime/renderer.h"
+#include "prism/tools/compiling_shader_provider.h"
 
 namespace prism::cli {
 namespace {
@@ -122,22 +124,30 @@ int runRenderCommand(const std::vector<std::string>& args) {
   if (auto text = parsed->value("diagnostics-format"))
     if (!parseDiagnosticsFormat(*text, format)) return usage("--diagnostics-format is text or json, got '" + *text + "'");
 
+  CompileOptions compile;
+  compile.includes.includeDirs = parsed->values("I");
+  compile.includes.shaderlibDir = bundledShaderlibDir();
+  compile.halfPrecision = parsed->has("half");
+  tools::CompilingShaderProvider compiler(compile);
+  runtime::RendererOptions setup;
+  setup.shaders.manifestDirectory = parsed->value("manifest");
+  setup.shaders.provider = &compiler;
+  setup.device.device = parsed->value("device").value_or("");
   runtime::RenderOptions options;
-  options.manifestDirectory = parsed->value("manifest");
-  options.compile.includes.includeDirs = parsed->values("I");
-  options.compile.includes.shaderlibDir = IncludeResolver::defaultShaderlibDir();
-  options.device.device = parsed->value("device").value_or("");
   options.plan.allowFallback = parsed->has("allow-fallback");
   options.plan.dynamicBatching = !parsed->has("no-batching");
   options.floatTarget = parsed->has("float");
-  options.compile.halfPrecision = parsed->has("half");
   const auto frameDebug = parsed->value("frame-debug");
-  options.frameDebug = frameDebug.has_value();
 
   DiagnosticList diagnostics;
   auto scene = scene::loadScene(parsed->positional[0], diagnostics);
   std::optional<runtime::RenderResult> result;
-  if (scene) result = runtime::renderScene(*scene, options, diagnostics);
+  std::vector<Image> afterEachDraw;  // with --frame-debug: the target after each draw
+  const runtime::FrameInspector keepEachDraw = [&](runtime::FrameReplay& frame) {
+    for (size_t k = 1; k <= frame.drawCount(); ++k) afterEachDraw.push_back(frame.draw(k));
+  };
+  runtime::Renderer renderer(setup);
+  if (scene) result = renderer.render(*scene, options, diagnostics, frameDebug ? keepEachDraw : runtime::FrameInspector());
   if (result) {
     for (const std::string& message : result->validationMessages)
       diagnostics.error({parsed->positional[0], 0, 0}, "Vulkan validation: " + message);
@@ -145,8 +155,8 @@ int runRenderCommand(const std::vector<std::string>& args) {
     if (frameDebug) std::filesystem::create_directories(*frameDebug, ignored);
     if (!diagnostics.hasErrors()) writePng(result->image, *output, diagnostics);
     if (frameDebug && !diagnostics.hasErrors()) {
-      for (size_t i = 0; i < result->afterEachDraw.size(); ++i)
-        writePng(result->afterEachDraw[i], *frameDebug + "/draw-" + std::to_string(i) + ".png", diagnostics);
+      for (size_t i = 0; i < afterEachDraw.size(); ++i)
+        writePng(afterEachDraw[i], *frameDebug + "/draw-" + std::to_string(i) + ".png", diagnostics);
       std::string why;
       if (!writeFileAtomically(*frameDebug + "/draws.json", drawsJson(*result).dump(2) + "\n", why))
         diagnostics.error({*frameDebug, 0, 0}, why);

@@ -9,8 +9,9 @@
 
 #include "../command_line.h"
 #include "../diagnostics_output.h"
+#include "../shaderlib_location.h"
 #include "commands.h"
-#include "prism/compiler/atomic_file.h"
+#include "prism/diagnostics/atomic_file.h"
 #include "prism/validation/report_format.h"
 #include "prism/validation/validation.h"
 
@@ -99,7 +100,7 @@ int runValidateCommand(const std::vector<std::string>& args) {
     else if (*space != "both") return usage("--color-space is gamma, linear or both, got '" + *space + "'");
   }
   options.compile.includes.includeDirs = parsed->values("I");
-  options.compile.includes.shaderlibDir = IncludeResolver::defaultShaderlibDir();
+  options.compile.includes.shaderlibDir = bundledShaderlibDir();
   options.device.device = parsed->value("device").value_or("");
   const auto output = parsed->value("o") ? parsed->value("o") : parsed->value("output");
 

@@ -7,9 +7,10 @@
 #include "../command_line.h"
 #include "../diagnostics_output.h"
 #include "../variants_report.h"
+#include "../shaderlib_location.h"
 #include "commands.h"
 #include "prism/compiler/shaderlab/parser.h"
-#include "prism/runtime/variant_collector.h"
+#include "prism/tools/variant_collector.h"
 
 namespace prism::cli {
 namespace {
@@ -88,7 +89,7 @@ int runVariantsCommand(const std::vector<std::string>& args) {
   }
   IncludeResolver resolver;
   resolver.includeDirs = parsed->values("I");
-  resolver.shaderlibDir = IncludeResolver::defaultShaderlibDir();
+  resolver.shaderlibDir = bundledShaderlibDir();
   SourceFileCache files;
   const IncludeContext includes{resolver, files, true};
 
@@ -102,7 +103,7 @@ int runVariantsCommand(const std::vector<std::string>& args) {
     options.includes = resolver;
     options.expansion = expansion;
     options.shortcuts = &shortcuts;
-    if (!setup.hasErrors()) sceneUse = runtime::collectSceneVariants(scenes, options, setup);
+    if (!setup.hasErrors()) sceneUse = tools::collectSceneVariants(scenes, options, setup);
   }
   if (!setup.empty()) writeDiagnostics(std::cerr, setup, format);
   if (setup.hasErrors()) return kExitInputErrors;

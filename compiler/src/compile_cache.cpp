@@ -6,8 +6,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "prism/compiler/atomic_file.h"
-#include "prism/compiler/content_hash.h"
+#include "prism/diagnostics/atomic_file.h"
+#include "prism/manifest/content_hash.h"
 #include "prism/compiler/manifest.h"
 
 namespace fs = std::filesystem;

@@ -13,9 +13,9 @@
 #include <tuple>
 #include <unordered_map>
 
-#include "prism/compiler/atomic_file.h"
+#include "prism/diagnostics/atomic_file.h"
 #include "prism/compiler/compile_cache.h"
-#include "prism/compiler/content_hash.h"
+#include "prism/manifest/content_hash.h"
 #include "prism/compiler/glslang_frontend.h"
 #include "prism/compiler/parallel.h"
 #include "prism/compiler/shaderlab/parser.h"
@@ -304,10 +304,6 @@ void describeManifest(const std::string& path, const CompileOptions& options, Co
 }
 
 }  // namespace
-
-std::string manifestFileName(const std::string& shaderPath) {
-  return fs::path(shaderPath).stem().string() + ".manifest.json";
-}
 
 std::optional<CompiledShader> compileShader(const std::string& path, const CompileOptions& options,
                                             DiagnosticList& diagnostics) {

@@ -165,7 +165,6 @@ void translateLog(const std::string& log, const std::string& fileName, SourceFil
 
 }  // namespace
 
-const char* stageName(ShaderStage stage) { return stage == ShaderStage::Vertex ? "vertex" : "fragment"; }
 
 std::string glslangVersion() {
   return "glslang " + std::to_string(GLSLANG_VERSION_MAJOR) + "." + std::to_string(GLSLANG_VERSION_MINOR) + "." +

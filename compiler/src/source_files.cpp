@@ -9,17 +9,6 @@ namespace fs = std::filesystem;
 
 namespace prism {
 
-std::optional<std::string> readSourceFile(const std::string& path, DiagnosticList& diagnostics) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diagnostics.error({path, 0, 0}, "cannot open file");
-    return std::nullopt;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 std::vector<std::string> IncludeResolver::searchOrder(const std::string& includingFile) const {
   std::vector<std::string> order;
   const std::string own = fs::path(includingFile).parent_path().string();
@@ -40,15 +29,6 @@ std::optional<std::string> IncludeResolver::resolve(const std::string& name, con
     if (fs::is_regular_file(candidate, ignored)) return candidate.string();
   }
   return std::nullopt;
-}
-
-std::string IncludeResolver::defaultShaderlibDir() {
-  if (const char* fromEnvironment = std::getenv("PRISM_SHADERLIB")) return fromEnvironment;
-  // An installed prism finds it at PREFIX/share/prism/shaderlib, beside PREFIX/bin.
-  std::error_code ignored;
-  const fs::path installed = fs::read_symlink("/proc/self/exe", ignored).parent_path() / "../share/prism/shaderlib";
-  if (!ignored && fs::is_directory(installed, ignored)) return installed.lexically_normal().string();
-  return PRISM_SHADERLIB_DIR;
 }
 
 std::shared_ptr<const std::string> SourceFileCache::read(const std::string& path) {

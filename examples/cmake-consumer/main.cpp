@@ -1,6 +1,8 @@
 // render-scene SCENE.json OUT.png: renders a scene with shaders compiled by
 // this project's build (prism_add_shaders), one of them embedded in the
-// program. Exit status 0 on success, 1 on any error or validation message.
+// program. It links Prism::runtime only: nothing is compiled at run time, so
+// a shader that is neither embedded nor in the manifest folder is an error.
+// Exit status 0 on success, 1 on any error or validation message.
 
 #include <iostream>
 
@@ -15,12 +17,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   prism::DiagnosticList diagnostics;
-  prism::runtime::RenderOptions options;
-  options.embeddedShaders = render_scene_shaders();
-  options.manifestDirectory = CONSUMER_MANIFEST_DIR;
+  prism::runtime::RendererOptions setup;
+  setup.shaders.embedded = render_scene_shaders();
+  setup.shaders.manifestDirectory = CONSUMER_MANIFEST_DIR;
+  prism::runtime::Renderer renderer(setup);  // keeps device, shaders and pipelines from frame to frame
   auto scene = prism::scene::loadScene(argv[1], diagnostics);
   std::optional<prism::runtime::RenderResult> result;
-  if (scene) result = prism::runtime::renderScene(*scene, options, diagnostics);
+  if (scene) result = renderer.render(*scene, {}, diagnostics);
   if (result) {
     for (const std::string& message : result->validationMessages)
       diagnostics.error({argv[1], 0, 0}, "Vulkan validation: " + message);

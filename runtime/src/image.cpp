@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "prism/compiler/atomic_file.h"
+#include "prism/diagnostics/atomic_file.h"
 
 namespace prism {
 

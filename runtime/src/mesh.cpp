@@ -1,4 +1,4 @@
-#include "prism/compiler/source_files.h"
+#include "prism/diagnostics/read_file.h"
 #include "prism/runtime/mesh.h"
 
 #include <charconv>

@@ -1,679 +1,70 @@
 #include "prism/runtime/renderer.h"
 
-#include <strings.h>
-
 #include <algorithm>
-#include <chrono>
-#include <cctype>
-#include <cstring>
-#include <memory>
+#include <array>
 
-#include "prism/compiler/glslang_frontend.h"
-#include "prism/runtime/gpu_resources.h"
-#include "prism/runtime/procedural_sky.h"
-#include "prism/runtime/mesh.h"
+#include "frame_resources.h"
+#include "frame_stats.h"
+#include "pipeline_cache.h"
+#include "pipeline_key.h"
+#include "sky_pass.h"
+#include "texture_cache.h"
 #include "prism/runtime/render_target.h"
-#include "prism/runtime/uniform_writer.h"
-#include "sky_shader.h"
 
 namespace prism::runtime {
 namespace {
 
-using math::Mat4;
-using math::Vec3;
-
-// Interleaved vertex: position, normal, uv, colour, tangent.
-constexpr uint32_t kVertexFloats = 16;
-struct AttributeSlot {
-  uint32_t offset;
-  VkFormat format;
-};
-
-std::optional<AttributeSlot> attributeFor(const std::string& semantic) {
-  std::string s;
-  for (char c : semantic) s += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  if (s == "POSITION" || s == "POSITION0" || s == "SV_POSITION") return AttributeSlot{0, VK_FORMAT_R32G32B32_SFLOAT};
-  if (s == "NORMAL" || s == "NORMAL0") return AttributeSlot{12, VK_FORMAT_R32G32B32_SFLOAT};
-  if (s.rfind("TEXCOORD", 0) == 0) return AttributeSlot{24, VK_FORMAT_R32G32_SFLOAT};
-  if (s == "COLOR" || s == "COLOR0") return AttributeSlot{32, VK_FORMAT_R32G32B32A32_SFLOAT};
-  if (s == "TANGENT" || s == "TANGENT0") return AttributeSlot{48, VK_FORMAT_R32G32B32A32_SFLOAT};
-  return std::nullopt;
-}
-
-std::vector<float> vertexData(const Mesh& mesh, const Mat4* toWorld) {
-  std::vector<float> out;
-  out.reserve(mesh.positions.size() * kVertexFloats);
-  const Mat4 normalMatrix = toWorld ? math::transpose(math::inverse(*toWorld)) : Mat4::identity();
-  for (size_t i = 0; i < mesh.positions.size(); ++i) {
-    Vec3 p = mesh.positions[i];
-    Vec3 n = i < mesh.normals.size() ? mesh.normals[i] : Vec3{0, 1, 0};
-    if (toWorld) {
-      p = math::transformPoint(*toWorld, p);
-      n = math::normalize(math::transformDirection(normalMatrix, n));
-    }
-    const auto uv = i < mesh.uvs.size() ? mesh.uvs[i] : std::array<double, 2>{0, 0};
-    const float v[kVertexFloats] = {float(p.x), float(p.y), float(p.z), float(n.x), float(n.y), float(n.z),
-                                    float(uv[0]), float(uv[1]), 1, 1, 1, 1, 1, 0, 0, 1};
-    out.insert(out.end(), v, v + kVertexFloats);
-  }
-  return out;
-}
-
-VkBlendFactor blendFactor(const std::string& f) {
-  static const std::map<std::string, VkBlendFactor> table = {
-      {"One", VK_BLEND_FACTOR_ONE},
-      {"Zero", VK_BLEND_FACTOR_ZERO},
-      {"SrcColor", VK_BLEND_FACTOR_SRC_COLOR},
-      {"SrcAlpha", VK_BLEND_FACTOR_SRC_ALPHA},
-      {"DstColor", VK_BLEND_FACTOR_DST_COLOR},
-      {"DstAlpha", VK_BLEND_FACTOR_DST_ALPHA},
-      {"OneMinusSrcColor", VK_BLEND_FACTOR_ONE_MINUS_SRC_COLOR},
-      {"OneMinusSrcAlpha", VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA},
-      {"OneMinusDstColor", VK_BLEND_FACTOR_ONE_MINUS_DST_COLOR},
-      {"OneMinusDstAlpha", VK_BLEND_FACTOR_ONE_MINUS_DST_ALPHA},
-      {"SrcAlphaSaturate", VK_BLEND_FACTOR_SRC_ALPHA_SATURATE}};
-  for (const auto& [name, factor] : table)
-    if (strcasecmp(name.c_str(), f.c_str()) == 0) return factor;
-  return VK_BLEND_FACTOR_ONE;
-}
-
-VkBlendOp blendOp(const std::string& op) {
-  if (strcasecmp(op.c_str(), "Sub") == 0) return VK_BLEND_OP_SUBTRACT;
-  if (strcasecmp(op.c_str(), "RevSub") == 0) return VK_BLEND_OP_REVERSE_SUBTRACT;
-  if (strcasecmp(op.c_str(), "Min") == 0) return VK_BLEND_OP_MIN;
-  if (strcasecmp(op.c_str(), "Max") == 0) return VK_BLEND_OP_MAX;
-  return VK_BLEND_OP_ADD;
-}
-
-VkCompareOp compareOp(const std::string& f) {
-  static const std::map<std::string, VkCompareOp> table = {
-      {"Less", VK_COMPARE_OP_LESS},       {"Greater", VK_COMPARE_OP_GREATER},
-      {"LEqual", VK_COMPARE_OP_LESS_OR_EQUAL}, {"GEqual", VK_COMPARE_OP_GREATER_OR_EQUAL},
-      {"Equal", VK_COMPARE_OP_EQUAL},     {"NotEqual", VK_COMPARE_OP_NOT_EQUAL},
-      {"Always", VK_COMPARE_OP_ALWAYS},   {"Never", VK_COMPARE_OP_NEVER},
-      {"Off", VK_COMPARE_OP_ALWAYS}};
-  for (const auto& [name, op] : table)
-    if (strcasecmp(name.c_str(), f.c_str()) == 0) return op;
-  return VK_COMPARE_OP_LESS_OR_EQUAL;
-}
-
-VkCullModeFlags cullMode(const std::string& c) {
-  if (strcasecmp(c.c_str(), "Off") == 0) return VK_CULL_MODE_NONE;
-  if (strcasecmp(c.c_str(), "Front") == 0) return VK_CULL_MODE_FRONT_BIT;
-  return VK_CULL_MODE_BACK_BIT;
-}
-
-VkColorComponentFlags colorMask(const std::string& mask) {
-  VkColorComponentFlags flags = 0;
-  for (char c : mask) {
-    switch (std::toupper(static_cast<unsigned char>(c))) {
-      case 'R': flags |= VK_COLOR_COMPONENT_R_BIT; break;
-      case 'G': flags |= VK_COLOR_COMPONENT_G_BIT; break;
-      case 'B': flags |= VK_COLOR_COMPONENT_B_BIT; break;
-      case 'A': flags |= VK_COLOR_COMPONENT_A_BIT; break;
-      default: break;
-    }
-  }
-  return flags;
-}
-
-// A Vulkan object destroyed with its device.
-template <typename Handle, void (*Destroy)(VkDevice, Handle, const VkAllocationCallbacks*)>
-struct Owned {
-  VkDevice device = VK_NULL_HANDLE;
-  Handle handle = VK_NULL_HANDLE;
-  Owned() = default;
-  Owned(VkDevice d, Handle h) : device(d), handle(h) {}
-  Owned(const Owned&) = delete;
-  Owned& operator=(const Owned&) = delete;
-  ~Owned() {
-    if (handle) Destroy(device, handle, nullptr);
-  }
-};
-using ShaderModule = Owned<VkShaderModule, vkDestroyShaderModule>;
-using SetLayout = Owned<VkDescriptorSetLayout, vkDestroyDescriptorSetLayout>;
-using PipelineLayout = Owned<VkPipelineLayout, vkDestroyPipelineLayout>;
-using Pipeline = Owned<VkPipeline, vkDestroyPipeline>;
-using DescriptorPool = Owned<VkDescriptorPool, vkDestroyDescriptorPool>;
-
-struct GpuTexture {
-  std::unique_ptr<vk::Texture> texture;
-  std::unique_ptr<vk::Sampler> sampler;
-};
-
-struct GpuMesh {
-  std::unique_ptr<vk::Buffer> vertices, indices;
-  uint32_t indexCount = 0;
-};
-
-// Everything one variant needs to be drawn: modules, set layouts, pipeline layout.
-struct VariantPipeline {
-  std::unique_ptr<ShaderModule> vertex, fragment;
-  std::unique_ptr<SetLayout> sets[2];
-  std::unique_ptr<PipelineLayout> layout;
-  const StageReflection* reflection[2] = {nullptr, nullptr};
-  std::map<std::string, std::unique_ptr<Pipeline>> pipelines;  // by state key
-};
-
-class Frame {
+// One frame's recorded work, drawn on demand: once for the result, and again
+// for a FrameInspector.
+class RecordedFrame final : public FrameReplay {
  public:
-  Frame(vk::Context& context, const scene::Scene& scene, const FramePlan& plan, const std::vector<Mesh>& meshes,
-        const RenderOptions& options, DiagnosticList& diagnostics)
-      : context_(context), scene_(scene), plan_(plan), meshes_(meshes), diagnostics_(diagnostics),
-        falloffTableSize_(std::max(options.falloffTableSize, 1)), falloffPrecision_(options.falloffPrecision) {}
+  RecordedFrame(vk::Context& context, vk::RenderTarget& target, const scene::Scene& scene, const SkyPass* sky,
+                const FrameResources& resources)
+      : context_(context), target_(target), scene_(scene), sky_(sky), resources_(resources) {}
 
-  void prepare(vk::ColorFormat format);
-  Image draw(size_t drawCount);
+  size_t drawCount() const override { return resources_.draws().size(); }
+  Image draw(size_t drawCount) override;
   size_t pipelinesBound() const { return pipelinesBound_; }
 
  private:
-  VariantPipeline& variantPipeline(const PlannedDraw& draw);
-  VkPipeline pipelineFor(const PlannedDraw& draw, VariantPipeline& variant, bool mirrored);
-  GpuTexture& texture(const TextureSource& source);
-  GpuMesh& meshFor(const PlannedDraw& draw, size_t drawIndex);
-  VkShaderModule module(const std::vector<uint32_t>& spirv);
-  void createLayouts(VariantPipeline& variant);
-
   vk::Context& context_;
+  vk::RenderTarget& target_;
   const scene::Scene& scene_;
-  const FramePlan& plan_;
-  const std::vector<Mesh>& meshes_;
-  DiagnosticList& diagnostics_;
-  int falloffTableSize_;
-  TexelPrecision falloffPrecision_;
-  std::unique_ptr<vk::RenderTarget> target_;
-  std::map<std::string, VariantPipeline> variants_;
-  std::map<std::string, GpuTexture> textures_;
-  std::map<size_t, GpuMesh> objectMeshes_, batchMeshes_;
-  std::unique_ptr<DescriptorPool> pool_;
-  std::unique_ptr<Owned<VkPipelineCache, vkDestroyPipelineCache>> pipelineCache_;
-  std::unique_ptr<vk::Buffer> uniforms_;
-  struct Bound {
-    VariantPipeline* variant = nullptr;
-    VkPipeline pipeline = VK_NULL_HANDLE;
-    VkDescriptorSet sets[2] = {VK_NULL_HANDLE, VK_NULL_HANDLE};
-    GpuMesh* mesh = nullptr;
-  };
-  std::vector<Bound> bound_;
+  const SkyPass* sky_;
+  const FrameResources& resources_;
   size_t pipelinesBound_ = 0;
-
-  // The procedural sky, drawn first behind everything.
-  void prepareSky();
-  struct Sky {
-    VariantPipeline program;
-    std::unique_ptr<Pipeline> pipeline;
-    std::unique_ptr<vk::Buffer> uniforms;
-    VkDescriptorSet sets[2] = {VK_NULL_HANDLE, VK_NULL_HANDLE};
-    StageReflection reflection[2];
-  };
-  std::unique_ptr<Sky> sky_;
 };
 
-// The sky's two stages, compiled once per process with the same pipeline as shaders.
-StageReflection compileSkyStage(ShaderStage stage, std::vector<uint32_t>& spirv) {
-  DiagnosticList diagnostics;
-  SourceFileCache files;
-  const std::string entry = stage == ShaderStage::Vertex ? "SkyVertex" : "SkyFragment";
-  IncludeResolver resolver;
-  auto text = preprocessStage({stage, entry, kSkyShader, "", "prism-sky.hlsl"}, resolver, files, diagnostics);
-  std::optional<std::vector<uint32_t>> words;
-  if (text) words = compileStage(*text, stage, entry, "prism-sky.hlsl", files, diagnostics);
-  if (words) words = optimizeSpirv(*words, OptimizationLevel::Performance, {}, diagnostics);
-  std::optional<StageReflection> reflection;
-  if (words) reflection = reflectSpirv(*words, {}, diagnostics);
-  if (words) words = stripSpirv(*words, false, {}, diagnostics);
-  if (!words || !reflection || diagnostics.hasErrors()) {
-    std::string why;
-    for (const Diagnostic& d : diagnostics) why += formatDiagnostic(d) + "; ";
-    throw vk::Error("the sky shader does not compile: " + why);
-  }
-  spirv = *words;
-  return *reflection;
-}
-
-VariantPipeline& Frame::variantPipeline(const PlannedDraw& draw) {
-  const LoadedVariant& v = draw.pass->variants[draw.variant];
-  const std::string key = v.vertexBlob + v.fragmentBlob;
-  auto it = variants_.find(key);
-  if (it != variants_.end()) return it->second;
-  VariantPipeline& p = variants_[key];
-  const VkDevice device = context_.device();
-  const LoadedBlob& vertex = draw.loaded->blobs.at(v.vertexBlob);
-  const LoadedBlob& fragment = draw.loaded->blobs.at(v.fragmentBlob);
-  p.reflection[0] = &vertex.reflection;
-  p.reflection[1] = &fragment.reflection;
-  p.vertex = std::make_unique<ShaderModule>(device, module(vertex.spirv));
-  p.fragment = std::make_unique<ShaderModule>(device, module(fragment.spirv));
-  createLayouts(p);
-  return p;
-}
-
-// Descriptor set layouts (set 0: vertex stage, set 1: fragment stage) and
-// the pipeline layout, from the two stages' reflection.
-void Frame::createLayouts(VariantPipeline& p) {
-  const VkDevice device = context_.device();
-  VkDescriptorSetLayout handles[2];
-  for (int stage = 0; stage < 2; ++stage) {
-    const StageReflection& r = *p.reflection[stage];
-    const VkShaderStageFlags flags = stage == 0 ? VK_SHADER_STAGE_VERTEX_BIT : VK_SHADER_STAGE_FRAGMENT_BIT;
-    std::vector<VkDescriptorSetLayoutBinding> bindings;
-    for (const UniformBuffer& b : r.uniformBuffers)
-      bindings.push_back({b.binding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, flags, nullptr});
-    for (const TextureBinding& t : r.textures)
-      bindings.push_back({t.binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, flags, nullptr});
-    VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    info.bindingCount = static_cast<uint32_t>(bindings.size());
-    info.pBindings = bindings.data();
-    VkDescriptorSetLayout layout;
-    VK_CHECK(vkCreateDescriptorSetLayout(device, &info, nullptr, &layout));
-    p.sets[stage] = std::make_unique<SetLayout>(device, layout);
-    handles[stage] = layout;
-  }
-  VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-  info.setLayoutCount = 2;
-  info.pSetLayouts = handles;
-  VkPipelineLayout layout;
-  VK_CHECK(vkCreatePipelineLayout(device, &info, nullptr, &layout));
-  p.layout = std::make_unique<PipelineLayout>(device, layout);
-}
-
-VkShaderModule Frame::module(const std::vector<uint32_t>& spirv) {
-  VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-  info.codeSize = spirv.size() * 4;
-  info.pCode = spirv.data();
-  VkShaderModule m;
-  VK_CHECK(vkCreateShaderModule(context_.device(), &info, nullptr, &m));
-  return m;
-}
-
-VkPipeline Frame::pipelineFor(const PlannedDraw& draw, VariantPipeline& variant, bool mirrored) {
-  const PipelineState& s = draw.state;
-  const std::string key = std::to_string(s.blend.enabled) + s.blend.src + s.blend.dst + s.blend.srcAlpha +
-                          s.blend.dstAlpha + s.blend.op + s.blend.opAlpha + (s.zWrite ? "w" : "-") + s.zTest + s.cull +
-                          s.colorMask + (mirrored ? "m" : "");
-  if (auto it = variant.pipelines.find(key); it != variant.pipelines.end()) return it->second->handle;
-
-  const StageReflection& vertex = *variant.reflection[0];
-  std::vector<VkVertexInputAttributeDescription> attributes;
-  for (const StageVariable& input : vertex.inputs) {
-    auto slot = attributeFor(input.semantic);
-    if (!slot) throw vk::Error("vertex input '" + input.name + "' has semantic '" + input.semantic +
-                               "', which Prism's meshes do not provide (POSITION, NORMAL, TEXCOORDn, COLOR, TANGENT)");
-    attributes.push_back({input.location, 0, slot->format, slot->offset});
-  }
-  const VkVertexInputBindingDescription binding{0, kVertexFloats * 4, VK_VERTEX_INPUT_RATE_VERTEX};
-  VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-  vertexInput.vertexBindingDescriptionCount = attributes.empty() ? 0 : 1;  // a full-screen pass reads no vertices
-  vertexInput.pVertexBindingDescriptions = &binding;
-  vertexInput.vertexAttributeDescriptionCount = static_cast<uint32_t>(attributes.size());
-  vertexInput.pVertexAttributeDescriptions = attributes.data();
-
-  const std::string vertexEntry = vertex.entryPoint, fragmentEntry = variant.reflection[1]->entryPoint;
-  VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
-                                               {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
-  stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-  stages[0].module = variant.vertex->handle;
-  stages[0].pName = vertexEntry.c_str();
-  stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-  stages[1].module = variant.fragment->handle;
-  stages[1].pName = fragmentEntry.c_str();
-
-  VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-  assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-  const VkViewport viewport = target_->viewport();
-  const VkRect2D scissor = target_->scissor();
-  VkPipelineViewportStateCreateInfo viewportState{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
-  viewportState.viewportCount = 1;
-  viewportState.pViewports = &viewport;
-  viewportState.scissorCount = 1;
-  viewportState.pScissors = &scissor;
-  VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-  raster.polygonMode = VK_POLYGON_MODE_FILL;
-  raster.cullMode = cullMode(s.cull);
-  // Meshes wind clockwise seen from outside (mesh.h); a mirroring transform flips that.
-  raster.frontFace = mirrored ? VK_FRONT_FACE_COUNTER_CLOCKWISE : VK_FRONT_FACE_CLOCKWISE;
-  raster.lineWidth = 1;
-  VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-  multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-  VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-  depth.depthTestEnable = VK_TRUE;
-  depth.depthWriteEnable = s.zWrite ? VK_TRUE : VK_FALSE;
-  depth.depthCompareOp = compareOp(s.zTest);
-  VkPipelineColorBlendAttachmentState attachment{};
-  attachment.blendEnable = s.blend.enabled ? VK_TRUE : VK_FALSE;
-  attachment.srcColorBlendFactor = blendFactor(s.blend.src);
-  attachment.dstColorBlendFactor = blendFactor(s.blend.dst);
-  attachment.colorBlendOp = blendOp(s.blend.op);
-  attachment.srcAlphaBlendFactor = blendFactor(s.blend.srcAlpha);
-  attachment.dstAlphaBlendFactor = blendFactor(s.blend.dstAlpha);
-  attachment.alphaBlendOp = blendOp(s.blend.opAlpha);
-  attachment.colorWriteMask = colorMask(s.colorMask);
-  VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-  blend.attachmentCount = 1;
-  blend.pAttachments = &attachment;
-
-  VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
-  info.stageCount = 2;
-  info.pStages = stages;
-  info.pVertexInputState = &vertexInput;
-  info.pInputAssemblyState = &assembly;
-  info.pViewportState = &viewportState;
-  info.pRasterizationState = &raster;
-  info.pMultisampleState = &multisample;
-  info.pDepthStencilState = &depth;
-  info.pColorBlendState = &blend;
-  info.layout = variant.layout->handle;
-  info.renderPass = target_->renderPass();
-  VkPipeline pipeline;
-  VK_CHECK(vkCreateGraphicsPipelines(context_.device(), pipelineCache_->handle, 1, &info, nullptr, &pipeline));
-  auto& slot = variant.pipelines[key];
-  slot = std::make_unique<Pipeline>(context_.device(), pipeline);
-  return pipeline;
-}
-
-Image toLinear(Image image) {
-  for (size_t i = 0; i < image.pixels.size(); ++i)
-    if (i % 4 != 3) image.pixels[i] = static_cast<float>(gammaToLinear(image.pixels[i]));
-  return image;
-}
-
-GpuTexture& Frame::texture(const TextureSource& source) {
-  const std::string key = std::to_string(static_cast<int>(source.kind)) + ":" + source.name + ":" +
-                          std::to_string(source.light) + (source.repeat ? "r" : "c");
-  if (auto it = textures_.find(key); it != textures_.end()) return it->second;
-  const bool linearScene = scene_.colorSpace == scene::ColorSpace::Linear;
-  std::vector<Image> layers;
-  DiagnosticList& d = diagnostics_;
-  auto fail = [&](const std::string& why) -> GpuTexture& { throw vk::Error(why); };
-  switch (source.kind) {
-    case TextureSource::Kind::Default: {
-      auto image = defaultTexture(source.name);
-      if (!image) return fail("unknown default texture '" + source.name + "'");
-      // Colour defaults are sRGB values, like textures imported as colour.
-      layers.push_back(linearScene && source.name != "bump" ? toLinear(*image) : *image);
-      break;
-    }
-    case TextureSource::Kind::File: {
-      auto image = loadPng(source.name, d);
-      if (!image) return fail("cannot load texture '" + source.name + "'");
-      // Unity's uv (0, 0) is the bottom-left of the picture; Vulkan's v = 0 is its first row.
-      layers.push_back(flipRows(linearScene ? toLinear(*image) : *image));
-      break;
-    }
-    case TextureSource::Kind::Falloff:
-      layers.push_back(withPrecision(falloffTable(falloffTableSize_), falloffPrecision_));
-      break;
-    case TextureSource::Kind::DefaultSpotCookie: layers.push_back(defaultSpotCookie()); break;
-    case TextureSource::Kind::LightCookie2D: {
-      auto image = loadPng(source.name, d);
-      if (!image) return fail("cannot load cookie '" + source.name + "'");
-      layers.push_back(flipRows(*image));
-      break;
-    }
-    case TextureSource::Kind::LightCookieCube: {
-      const scene::Cookie& cookie = *scene_.lights[source.light].cookie;
-      std::optional<CubeImage> cube;
-      if (cookie.cross) {
-        cube = loadCubeCross(cookie.image, d);
-      } else {
-        std::array<std::string, 6> faces;
-        for (size_t i = 0; i < 6 && i < cookie.faces.size(); ++i) faces[i] = cookie.faces[i];
-        cube = loadCubeFaces(faces, d);
-      }
-      if (!cube) return fail("cannot load the cube cookie of light '" + scene_.lights[source.light].name + "'");
-      for (const Image& face : cube->faces) layers.push_back(face);
-      break;
-    }
-  }
-  const Image& first = layers.front();
-  std::vector<float> texels;
-  for (const Image& layer : layers) texels.insert(texels.end(), layer.pixels.begin(), layer.pixels.end());
-  GpuTexture& gpu = textures_[key];
-  gpu.texture = std::make_unique<vk::Texture>(context_, first.width, first.height, VK_FORMAT_R32G32B32A32_SFLOAT,
-                                              layers.size() == 6 ? vk::TextureType::Cube : vk::TextureType::Texture2D);
-  gpu.texture->upload(texels.data(), texels.size() * sizeof(float));
-  gpu.sampler = std::make_unique<vk::Sampler>(context_, vk::Filter::Linear,
-                                              source.repeat ? vk::AddressMode::Repeat : vk::AddressMode::ClampToEdge);
-  return gpu;
-}
-
-GpuMesh& Frame::meshFor(const PlannedDraw& draw, size_t drawIndex) {
-  const bool batched = draw.objects.size() > 1;
-  auto& cache = batched ? batchMeshes_ : objectMeshes_;
-  const size_t key = batched ? drawIndex : draw.objects[0];
-  if (auto it = cache.find(key); it != cache.end()) return it->second;
-  std::vector<float> vertices;
-  std::vector<uint32_t> indices;
-  for (size_t object : draw.objects) {
-    const Mesh& mesh = meshes_[object];
-    const Mat4 world = scene_.objects[object].localToWorld();
-    const uint32_t base = static_cast<uint32_t>(vertices.size() / kVertexFloats);
-    const std::vector<float> v = vertexData(mesh, batched ? &world : nullptr);
-    vertices.insert(vertices.end(), v.begin(), v.end());
-    for (uint32_t i : mesh.indices) indices.push_back(base + i);
-  }
-  GpuMesh& gpu = cache[key];
-  gpu.vertices = std::make_unique<vk::Buffer>(context_, vertices.size() * 4, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
-                                              vk::MemoryKind::HostVisible);
-  gpu.vertices->upload(vertices.data(), vertices.size() * 4);
-  gpu.indices = std::make_unique<vk::Buffer>(context_, indices.size() * 4, VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
-                                             vk::MemoryKind::HostVisible);
-  gpu.indices->upload(indices.data(), indices.size() * 4);
-  gpu.indexCount = static_cast<uint32_t>(indices.size());
-  return gpu;
-}
-
-void Frame::prepare(vk::ColorFormat format) {
-  target_ = std::make_unique<vk::RenderTarget>(context_, scene_.width, scene_.height, format);
-  const VkDevice device = context_.device();
-  // Pipelines are also kept per variant and state; the driver's cache shares work between them.
-  VkPipelineCacheCreateInfo cacheInfo{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
-  VkPipelineCache cache;
-  VK_CHECK(vkCreatePipelineCache(device, &cacheInfo, nullptr, &cache));
-  pipelineCache_ = std::make_unique<Owned<VkPipelineCache, vkDestroyPipelineCache>>(device, cache);
-  // One pool and one uniform buffer for the whole frame.
-  const uint32_t draws = static_cast<uint32_t>(std::max<size_t>(plan_.draws.size(), 1));
-  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 4 * draws + 2},
-                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 32 * draws}};
-  VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  poolInfo.maxSets = 2 * draws + 2;  // and the sky's
-  poolInfo.poolSizeCount = 2;
-  poolInfo.pPoolSizes = sizes;
-  VkDescriptorPool pool;
-  VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
-  pool_ = std::make_unique<DescriptorPool>(device, pool);
-  if (scene_.ambient.sky) prepareSky();
-
-  const VkDeviceSize alignment = std::max<VkDeviceSize>(context_.properties().limits.minUniformBufferOffsetAlignment, 16);
-  auto aligned = [&](VkDeviceSize n) { return (n + alignment - 1) / alignment * alignment; };
-  struct Pending {
-    VkDeviceSize offset;
-    std::vector<uint8_t> bytes;
-  };
-  std::vector<Pending> uniformData;
-  VkDeviceSize total = 0;
-  std::vector<std::vector<std::pair<uint32_t, VkDeviceSize>>> bufferOffsets(plan_.draws.size() * 2);
-
-  for (size_t i = 0; i < plan_.draws.size(); ++i) {
-    const PlannedDraw& draw = plan_.draws[i];
-    Bound b;
-    b.variant = &variantPipeline(draw);
-    const bool mirrored = draw.objects.size() == 1 && [&] {
-      const Mat4 m = scene_.objects[draw.objects[0]].localToWorld();
-      const double det = m.at(0, 0) * (m.at(1, 1) * m.at(2, 2) - m.at(1, 2) * m.at(2, 1)) -
-                         m.at(0, 1) * (m.at(1, 0) * m.at(2, 2) - m.at(1, 2) * m.at(2, 0)) +
-                         m.at(0, 2) * (m.at(1, 0) * m.at(2, 1) - m.at(1, 1) * m.at(2, 0));
-      return det < 0;
-    }();
-    b.pipeline = pipelineFor(draw, *b.variant, mirrored);
-    b.mesh = &meshFor(draw, i);
-    VkDescriptorSetLayout layouts[2] = {b.variant->sets[0]->handle, b.variant->sets[1]->handle};
-    VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    alloc.descriptorPool = pool;
-    alloc.descriptorSetCount = 2;
-    alloc.pSetLayouts = layouts;
-    VK_CHECK(vkAllocateDescriptorSets(device, &alloc, b.sets));
-    for (int stage = 0; stage < 2; ++stage) {
-      for (const UniformBuffer& block : b.variant->reflection[stage]->uniformBuffers) {
-        UniformWriter writer(block);
-        for (const auto& [name, value] : draw.values) writer.set(name, value);
-        for (const auto& [name, matrix] : draw.matrices) writer.setMatrix(name, matrix);
-        bufferOffsets[i * 2 + stage].push_back({block.binding, total});
-        uniformData.push_back({total, writer.bytes()});
-        total += aligned(std::max<VkDeviceSize>(block.size, 16));
-      }
-    }
-    bound_.push_back(b);
-  }
-  uniforms_ = std::make_unique<vk::Buffer>(context_, std::max<VkDeviceSize>(total, 16), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                                           vk::MemoryKind::HostVisible);
-  for (const Pending& p : uniformData) uniforms_->upload(p.bytes.data(), p.bytes.size(), p.offset);
-
-  for (size_t i = 0; i < plan_.draws.size(); ++i) {
-    const PlannedDraw& draw = plan_.draws[i];
-    Bound& b = bound_[i];
-    std::vector<VkWriteDescriptorSet> writes;
-    std::vector<std::unique_ptr<VkDescriptorBufferInfo>> bufferInfos;
-    std::vector<std::unique_ptr<VkDescriptorImageInfo>> imageInfos;
-    for (int stage = 0; stage < 2; ++stage) {
-      const StageReflection& r = *b.variant->reflection[stage];
-      size_t blockIndex = 0;
-      for (const UniformBuffer& block : r.uniformBuffers) {
-        auto info = std::make_unique<VkDescriptorBufferInfo>(VkDescriptorBufferInfo{
-            uniforms_->handle(), bufferOffsets[i * 2 + stage][blockIndex++].second, std::max<VkDeviceSize>(block.size, 16)});
-        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        w.dstSet = b.sets[stage];
-        w.dstBinding = block.binding;
-        w.descriptorCount = 1;
-        w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-        w.pBufferInfo = info.get();
-        writes.push_back(w);
-        bufferInfos.push_back(std::move(info));
-      }
-      for (const TextureBinding& t : r.textures) {
-        auto source = draw.textures.find(t.name);
-        TextureSource fallback;
-        fallback.name = t.dimension == "Cube" ? "white" : "gray";
-        if (source == draw.textures.end() && t.dimension == "Cube")
-          throw vk::Error("no cube texture for '" + t.name + "'");
-        GpuTexture& gpu = texture(source != draw.textures.end() ? source->second : fallback);
-        auto info = std::make_unique<VkDescriptorImageInfo>(
-            VkDescriptorImageInfo{gpu.sampler->handle(), gpu.texture->view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
-        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        w.dstSet = b.sets[stage];
-        w.dstBinding = t.binding;
-        w.descriptorCount = 1;
-        w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-        w.pImageInfo = info.get();
-        writes.push_back(w);
-        imageInfos.push_back(std::move(info));
-      }
-    }
-    vkUpdateDescriptorSets(device, static_cast<uint32_t>(writes.size()), writes.data(), 0, nullptr);
-  }
-}
-
-void Frame::prepareSky() {
-  sky_ = std::make_unique<Sky>();
-  Sky& sky = *sky_;
-  const VkDevice device = context_.device();
-  std::vector<uint32_t> vertexSpirv, fragmentSpirv;
-  sky.reflection[0] = compileSkyStage(ShaderStage::Vertex, vertexSpirv);
-  sky.reflection[1] = compileSkyStage(ShaderStage::Fragment, fragmentSpirv);
-  VariantPipeline& p = sky.program;
-  p.reflection[0] = &sky.reflection[0];
-  p.reflection[1] = &sky.reflection[1];
-  p.vertex = std::make_unique<ShaderModule>(device, module(vertexSpirv));
-  p.fragment = std::make_unique<ShaderModule>(device, module(fragmentSpirv));
-  createLayouts(p);
-  VkDescriptorSetLayout handles[2] = {p.sets[0]->handle, p.sets[1]->handle};
-
-  // Uniforms: only the fragment stage reads any.
-  const scene::ProceduralSky& s = *scene_.ambient.sky;
-  Vec3 sunDirection, sunColor;
-  skySun(scene_, sunDirection, sunColor);
-  const bool gammaOutput = scene_.colorSpace == scene::ColorSpace::Gamma;
-  std::vector<uint8_t> bytes;
-  VkDeviceSize size = 16;
-  for (const UniformBuffer& block : sky.reflection[1].uniformBuffers) {
-    UniformWriter writer(block);
-    writer.setMatrix("_InverseViewProjection", math::inverse(plan_.projection * plan_.view));
-    auto linear = [&](Vec3 c) { return std::vector<double>{c.x, c.y, c.z}; };
-    writer.set("_SkyZenith", linear(s.zenith));
-    writer.set("_SkyHorizon", linear(s.horizon));
-    writer.set("_SkyGround", linear(s.ground));
-    writer.set("_SunDirection", linear(sunDirection));
-    writer.set("_SunColor", linear(sunColor));
-    writer.set("_SunSize", {s.sunSize});
-    writer.set("_SunIntensity", {s.sunIntensity});
-    writer.set("_Exposure", {s.exposure * scene_.ambient.intensity});
-    writer.set("_GammaOutput", {gammaOutput ? 1.0 : 0.0});
-    bytes = writer.bytes();
-    size = std::max<VkDeviceSize>(block.size, 16);
-  }
-  sky.uniforms = std::make_unique<vk::Buffer>(context_, size, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, vk::MemoryKind::HostVisible);
-  if (!bytes.empty()) sky.uniforms->upload(bytes.data(), bytes.size());
-  VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  alloc.descriptorPool = pool_->handle;
-  alloc.descriptorSetCount = 2;
-  alloc.pSetLayouts = handles;
-  VK_CHECK(vkAllocateDescriptorSets(device, &alloc, sky.sets));
-  for (const UniformBuffer& block : sky.reflection[1].uniformBuffers) {
-    VkDescriptorBufferInfo info{sky.uniforms->handle(), 0, size};
-    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    w.dstSet = sky.sets[1];
-    w.dstBinding = block.binding;
-    w.descriptorCount = 1;
-    w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-    w.pBufferInfo = &info;
-    vkUpdateDescriptorSets(device, 1, &w, 0, nullptr);
-  }
-
-  // No vertex input, no depth test or write: the sky lies behind everything.
-  PlannedDraw background;
-  background.state.zWrite = false;
-  background.state.zTest = "Always";
-  background.state.cull = "Off";
-  const std::string key = "sky";
-  (void)key;
-  pipelineFor(background, p, false);
-  sky.pipeline = std::move(p.pipelines.begin()->second);
-  p.pipelines.clear();
-}
-
-Image Frame::draw(size_t drawCount) {
+Image RecordedFrame::draw(size_t drawCount) {
   const math::Vec4 bg = scene_.camera.background;
   const bool linearTarget = scene_.colorSpace == scene::ColorSpace::Linear;
   const std::array<float, 4> clear = {
       float(linearTarget ? gammaToLinear(bg.x) : bg.x), float(linearTarget ? gammaToLinear(bg.y) : bg.y),
       float(linearTarget ? gammaToLinear(bg.z) : bg.z), float(bg.w)};
+  const std::vector<BoundDraw>& draws = resources_.draws();
   pipelinesBound_ = 0;
   context_.submitAndWait([&](VkCommandBuffer cmd) {
-    target_->begin(cmd, clear);
-    if (sky_) {
-      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, sky_->pipeline->handle);
-      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, sky_->program.layout->handle, 0, 2, sky_->sets, 0,
-                              nullptr);
-      vkCmdDraw(cmd, 3, 1, 0, 0);
-    }
+    target_.begin(cmd, clear);
+    if (sky_) sky_->record(cmd);
     VkPipeline current = VK_NULL_HANDLE;
-    for (size_t i = 0; i < drawCount && i < bound_.size(); ++i) {
-      const Bound& b = bound_[i];
+    for (size_t i = 0; i < drawCount && i < draws.size(); ++i) {
+      const BoundDraw& b = draws[i];
       if (b.pipeline != current) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, b.pipeline);
         current = b.pipeline;
         ++pipelinesBound_;
       }
-      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, b.variant->layout->handle, 0, 2, b.sets, 0, nullptr);
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, b.program->layout.handle(), 0, kStageSets,
+                              b.sets.data(), 0, nullptr);
       const VkDeviceSize offset = 0;
-      const VkBuffer vertexBuffer = b.mesh->vertices->handle();
+      const VkBuffer vertexBuffer = b.mesh->vertices.handle();
       vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &offset);
-      vkCmdBindIndexBuffer(cmd, b.mesh->indices->handle(), 0, VK_INDEX_TYPE_UINT32);
+      vkCmdBindIndexBuffer(cmd, b.mesh->indices.handle(), 0, VK_INDEX_TYPE_UINT32);
       vkCmdDrawIndexed(cmd, b.mesh->indexCount, 1, 0, 0, 0);
     }
-    target_->end(cmd);
+    target_.end(cmd);
   });
-  const vk::Pixels pixels = target_->readback();
+  const vk::Pixels pixels = target_.readback();
   Image image;
   image.width = static_cast<int>(pixels.width);
   image.height = static_cast<int>(pixels.height);
@@ -686,94 +77,103 @@ Image Frame::draw(size_t drawCount) {
   return image;
 }
 
-std::string joined(const std::vector<std::string>& words) {
-  std::string out;
-  for (const std::string& w : words) out += (out.empty() ? "" : " ") + w;
-  return out;
-}
+const char* colorSpaceName(scene::ColorSpace space) { return space == scene::ColorSpace::Linear ? "linear" : "gamma"; }
 
 }  // namespace
 
-std::optional<RenderResult> renderScene(const scene::Scene& scene, const RenderOptions& options,
-                                        DiagnosticList& diagnostics) {
+// Declared so that what points into an earlier member goes first: pipelines
+// hold the shaders' reflection, and every Vulkan object goes before the device.
+struct Renderer::State {
+  RendererOptions options;
+  std::map<scene::ColorSpace, std::unique_ptr<ShaderCache>> shaders;  // a provider builds per colour space
+  std::optional<LoadedShader> sky;
+  std::unique_ptr<vk::Context> context;
+  std::unique_ptr<PipelineCache> pipelines;
+  std::unique_ptr<vk::RenderTarget> target;
+  TargetShape targetShape;
+
+  ShaderCache& shadersFor(scene::ColorSpace space) {
+    auto& cache = shaders[space];
+    if (!cache) cache = std::make_unique<ShaderCache>(options.shaders, space);
+    return *cache;
+  }
+
+  // Kept while frames keep their size and format.
+  vk::RenderTarget& targetFor(const scene::Scene& scene, vk::ColorFormat format) {
+    const TargetShape shape{static_cast<int>(format), static_cast<uint32_t>(scene.width), static_cast<uint32_t>(scene.height)};
+    if (!target || shape.format != targetShape.format || shape.width != targetShape.width ||
+        shape.height != targetShape.height) {
+      target.reset();
+      target = std::make_unique<vk::RenderTarget>(*context, shape.width, shape.height, format);
+      targetShape = shape;
+    }
+    return *target;
+  }
+};
+
+Renderer::Renderer(RendererOptions options) : state_(std::make_unique<State>()) {
+  state_->options = std::move(options);
+}
+
+Renderer::~Renderer() = default;
+
+std::optional<RenderResult> Renderer::render(const scene::Scene& scene, const RenderOptions& options,
+                                             DiagnosticList& diagnostics, const FrameInspector& inspect) {
+  State& state = *state_;
   std::optional<SceneMeshes> sceneMeshes = loadSceneMeshes(scene, diagnostics);
   if (!sceneMeshes) return std::nullopt;
-  const std::vector<Mesh>& meshes = sceneMeshes->meshes;
-  CompileOptions compile = options.compile;
-  compile.colorSpace = scene.colorSpace == scene::ColorSpace::Linear ? ColorSpace::Linear : ColorSpace::Gamma;
-  compile.noteDescriptorLayouts = false;
-  ShaderCache shaders({options.embeddedShaders, options.manifestDirectory}, compile);
-  auto plan = planFrame(scene, sceneMeshes->infos, shaders, options.plan, diagnostics);
+  auto plan = planFrame(scene, sceneMeshes->infos, state.shadersFor(scene.colorSpace), options.plan, diagnostics);
   if (!plan) return std::nullopt;
-  for (const PlannedDraw& draw : plan->draws) {
-    const std::string wanted = compile.colorSpace == ColorSpace::Linear ? "linear" : "gamma";
+  const std::string wanted = colorSpaceName(scene.colorSpace);
+  for (const PlannedDraw& draw : plan->draws)
     if (draw.loaded->colorSpace != wanted) {
       diagnostics.error({scene.file, 0, 0}, "shader '" + draw.loaded->name + "' was compiled for " +
                                                 draw.loaded->colorSpace + " space but the scene is " + wanted);
       return std::nullopt;
     }
-  }
 
-  auto context = vk::Context::create(options.device, diagnostics);
-  if (!context) return std::nullopt;
+  if (!state.context) state.context = vk::Context::create(state.options.device, diagnostics);
+  if (!state.context) return std::nullopt;
+  vk::Context& context = *state.context;
   for (const PlannedDraw& draw : plan->draws)
-    if (draw.loaded->halfPrecision && !context->float16Shaders()) {
+    if (draw.loaded->halfPrecision && !context.float16Shaders()) {
       diagnostics.error({scene.file, 0, 0}, "shader '" + draw.loaded->name + "' was compiled with --half but device '" +
-                                                context->deviceName() + "' has no shaderFloat16");
+                                                context.deviceName() + "' has no shaderFloat16");
       return std::nullopt;
     }
+  if (scene.ambient.sky && !state.sky) {
+    state.sky = loadSkyShader(diagnostics);
+    if (!state.sky) return std::nullopt;
+  }
+
   RenderResult result;
   const bool ok = vk::guarded(diagnostics, [&] {
-    Frame frame(*context, scene, *plan, meshes, options, diagnostics);
+    if (!state.pipelines) state.pipelines = std::make_unique<PipelineCache>(context);
     const vk::ColorFormat format = options.floatTarget ? vk::ColorFormat::Rgba32Float
                                    : scene.colorSpace == scene::ColorSpace::Linear ? vk::ColorFormat::Rgba8Srgb
                                                                                     : vk::ColorFormat::Rgba8Unorm;
-    frame.prepare(format);
-    if (options.frameDebug)
-      for (size_t k = 1; k <= plan->draws.size(); ++k) result.afterEachDraw.push_back(frame.draw(k));
-    result.image = frame.draw(plan->draws.size());
-    for (int i = 0; i < options.timedFrames; ++i) {
-      const auto start = std::chrono::steady_clock::now();
-      frame.draw(plan->draws.size());
-      result.frameSeconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    }
+    vk::RenderTarget& target = state.targetFor(scene, format);
+    TextureCache textures(context, scene, std::max(options.falloffTableSize, 1), options.falloffPrecision, diagnostics);
+    const FrameResources resources(context, scene, *plan, sceneMeshes->meshes, *state.pipelines, target, textures);
+    std::optional<SkyPass> sky;
+    if (scene.ambient.sky) sky.emplace(context, *state.sky, *state.pipelines, target, scene, *plan, resources.pool());
+    RecordedFrame frame(context, target, scene, sky ? &*sky : nullptr, resources);
+    result.image = frame.draw(frame.drawCount());
     result.stats.pipelinesBound = frame.pipelinesBound();
+    if (inspect) inspect(frame);
   });
-  result.validationMessages = context->validationMessages();
+  result.validationMessages = context.validationMessages();
+  context.clearValidationMessages();
   if (!ok) return std::nullopt;
-
-  FrameStats& stats = result.stats;
-  stats.device = context->deviceName();
-  stats.drawCalls = plan->draws.size();
-  stats.batches = plan->batches;
-  stats.savedByBatching = plan->savedByBatching;
-  stats.lights = plan->lights;
-  stats.fallbacks = plan->fallbacks;
-  for (const PlannedDraw& draw : plan->draws) {
-    const LoadedVariant& variant = draw.pass->variants[draw.variant];
-    ++stats.drawsPerLightMode[draw.pass->lightMode];
-    auto use = std::find_if(stats.variantsUsed.begin(), stats.variantsUsed.end(), [&](const VariantUse& u) {
-      return u.shader == draw.loaded->name && u.pass == draw.pass->index && u.keywords == variant.keywords;
-    });
-    if (use == stats.variantsUsed.end()) {
-      stats.variantsUsed.push_back({draw.loaded->name, draw.pass->index, draw.pass->lightMode, variant.keywords, 0});
-      use = stats.variantsUsed.end() - 1;
-    }
-    ++use->draws;
-    DrawInfo info;
-    for (size_t o : draw.objects) info.objects.push_back(scene.objects[o].name);
-    info.shader = draw.loaded->name;
-    info.pass = draw.pass->index;
-    info.lightMode = draw.pass->lightMode;
-    info.keywords = variant.keywords;
-    info.exactVariant = draw.exactVariant;
-    info.blend = draw.state.blend.enabled ? draw.state.blend.src + " " + draw.state.blend.dst : "Off";
-    info.zWrite = draw.state.zWrite;
-    if (draw.light) info.light = scene.lights[draw.light->light].name;
-    result.draws.push_back(std::move(info));
-  }
-  (void)joined;
+  result.stats.device = context.deviceName();
+  describeFrame(scene, *plan, result.stats, result.draws);
   return result;
+}
+
+std::optional<RenderResult> renderScene(const scene::Scene& scene, const RendererOptions& renderer,
+                                        const RenderOptions& options, DiagnosticList& diagnostics) {
+  Renderer once(renderer);
+  return once.render(scene, options, diagnostics);
 }
 
 }  // namespace prism::runtime

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "prism/diagnostics/json_document.h"
-#include "prism/compiler/source_files.h"
+#include "prism/diagnostics/read_file.h"
 #include "prism/runtime/scene.h"
 
 namespace fs = std::filesystem;

@@ -8,11 +8,14 @@
 #     compile and not Unlit's, and the build after that does no work again;
 #   - the program's render matches scene.json.expected.png (the render tests'
 #     rule), with the Vulkan validation layers on;
+#   - the program, which links Prism::runtime only, holds no glslang,
+#     SPIRV-Tools or SPIRV-Cross symbol (no_compiler_symbols.sh);
 # and that bad prism_add_shaders arguments stop the configure with a message.
 # PRISM_BLESS=1 rewrites the golden image from the Ninja build's render.
 set -euo pipefail
 
 build_dir=$1 consumer=$2 compare=$3
+here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d "${TMPDIR:-/tmp}/prism-cmake-consumer.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 
@@ -40,6 +43,9 @@ check_generator() {
   step "$generator: configure and build"
   cmake -S "$src" -B "$bin" -G "$generator" -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/$name.configure.log" 2>&1 ||
     { cat "$work/$name.configure.log"; fail "$generator: configure failed"; }
+  # A program on Prism::runtime alone does not even look for the compiler's dependencies.
+  ! grep -qE '^(glslang|SPIRV-Tools|SPIRV-Tools-opt|spirv_cross_core)_DIR:' "$bin/CMakeCache.txt" ||
+    fail "$generator: finding Prism for the runtime looked for glslang, SPIRV-Tools or SPIRV-Cross"
   "${build[@]}" >"$work/$name.build1.log" 2>&1 || { cat "$work/$name.build1.log"; fail "$generator: build failed"; }
   [[ $(compiled_shaders <"$work/$name.build1.log") == "Lambert Unlit " ]] ||
     { cat "$work/$name.build1.log"; fail "$generator: the first build did not compile both shaders"; }
@@ -85,6 +91,9 @@ check_generator() {
     cp "$png" "$consumer/scene.json.expected.png"
   fi
   "$compare" "$png" "$consumer/scene.json.expected.png" || fail "$generator: the render does not match its golden image"
+
+  step "$generator: the program carries no shader compiler"
+  bash "$here/no_compiler_symbols.sh" "$bin/render-scene" || fail "$generator: render-scene links the shader compiler"
 }
 
 # Configures a project whose only call is prism_add_shaders(game ARGS...) and
@@ -113,6 +122,14 @@ check_bad_arguments "prism_add_shaders(game): OPTIMIZE is none, size or performa
 check_bad_arguments "prism_add_shaders(game): SHADERS is missing: name at least one .shader file" OPTIMIZE size
 check_bad_arguments "prism_add_shaders(game): unknown arguments: SHADER" SHADER a.shader
 check_bad_arguments "prism_add_shaders(game): EMBED needs an executable or library to compile the shaders into, 'game' is UTILITY" EMBED SHADERS a.shader
+
+step "COMPONENTS compiler: a program compiles a shader with the installed shader library"
+cmake -S "$here/compiler-consumer" -B "$work/compiler-consumer" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" \
+  >"$work/compiler-consumer.log" 2>&1 && cmake --build "$work/compiler-consumer" >>"$work/compiler-consumer.log" 2>&1 ||
+  { cat "$work/compiler-consumer.log"; fail "the compiler consumer does not build"; }
+compiled=$(cd "$work" && "$work/compiler-consumer/compile-shader" "$consumer/shaders/Unlit.shader") ||
+  fail "the compiler consumer cannot compile Unlit.shader (it includes UnityCG.cginc from the shader library)"
+[[ $compiled == "Consumer/Unlit "* ]] || fail "the compiler consumer printed '$compiled'"
 
 check_generator Ninja ninja
 check_generator "Unix Makefiles" make

@@ -109,11 +109,12 @@ class Sweep {
   Frame render(const scene::Scene& s, double lightScale) const {
     Frame f;
     f.problems = nonFiniteUniforms(s);
+    runtime::RendererOptions renderer;
+    renderer.shaders.manifestDirectory = manifests_.string();
     runtime::RenderOptions options;
-    options.manifestDirectory = manifests_.string();
     options.floatTarget = true;
     DiagnosticList d;
-    auto gpu = runtime::renderScene(s, options, d);
+    auto gpu = runtime::renderScene(s, renderer, options, d);
     for (const Diagnostic& x : d)
       if (x.severity == Severity::Error) f.problems.push_back("render: " + x.message);
     if (!gpu) return f;
@@ -166,7 +167,7 @@ class Sweep {
     std::vector<std::string> out;
     DiagnosticList d;
     const auto meshes = runtime::loadSceneMeshes(s, d);
-    runtime::ShaderCache shaders(runtime::ShaderSources{{}, manifests_.string()}, {});
+    runtime::ShaderCache shaders(runtime::ShaderSources{{}, manifests_.string()});
     const auto plan = meshes ? runtime::planFrame(s, meshes->infos, shaders, {}, d) : std::nullopt;
     if (!plan) return {"cannot plan the frame"};
     const auto check = [&](const std::string& name, double v) {
@@ -189,7 +190,7 @@ class Sweep {
 };
 
 const Sweep& shippedLibrary() {
-  static const Sweep sweep(IncludeResolver::defaultShaderlibDir());
+  static const Sweep sweep(std::string(PRISM_SOURCE_DIR "/shaderlib"));
   return sweep;
 }
 
@@ -378,7 +379,7 @@ void expectStable(const SweepCase& c, const Frame& f, const Tolerance& tolerance
 }
 
 TEST(Stability, HalfPrecisionVariantsAreFiniteAndWithinHalfOfTheReference) {
-  const Sweep sweep(IncludeResolver::defaultShaderlibDir(), true);
+  const Sweep sweep(std::string(PRISM_SOURCE_DIR "/shaderlib"), true);
   ASSERT_TRUE(sweep.ok()) << sweep.log();
   double worst = 0, worstSteps = 0;
   for (const SweepCase& c : sweepCases()) {
@@ -440,7 +441,7 @@ TEST(Stability, AttenuationFallsContinuouslyToExactlyZeroAtTheRange) {
 // fail it.
 TEST(Stability, AShaderLibraryWithoutTheGuardsFailsTheSweep) {
   const fs::path lib = scratch("unguarded-shaderlib");
-  fs::copy(IncludeResolver::defaultShaderlibDir(), lib, fs::copy_options::recursive);
+  fs::copy(std::string(PRISM_SOURCE_DIR "/shaderlib"), lib, fs::copy_options::recursive);
   const fs::path cg = lib / "UnityCG.cginc";
   std::string text = readFileOrEmpty(cg.string());
   const std::string guarded = "return PrismNormalizeAnyLength(mul(norm, (float3x3)unity_WorldToObject));";
@@ -466,7 +467,7 @@ TEST(Stability, AShaderLibraryWithoutTheGuardsFailsTheSweep) {
 // half can hold into infinity: the half sweep must see it.
 TEST(Stability, AHalfBuildWithoutTheRangeClampFailsTheSweep) {
   const fs::path lib = scratch("unclamped-shaderlib");
-  fs::copy(IncludeResolver::defaultShaderlibDir(), lib, fs::copy_options::recursive);
+  fs::copy(std::string(PRISM_SOURCE_DIR "/shaderlib"), lib, fs::copy_options::recursive);
   const fs::path support = lib / "HLSLSupport.cginc";
   std::string text = readFileOrEmpty(support.string());
   const std::string clamp = "#define PrismHalfRange(x) min((x), HALF_MAX)";

@@ -7,9 +7,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "prism/compiler/atomic_file.h"
+#include "prism/diagnostics/atomic_file.h"
 #include "prism/compiler/compile_pipeline.h"
-#include "prism/compiler/content_hash.h"
+#include "prism/manifest/content_hash.h"
 #include "run_command.h"
 #include "temp_dir.h"
 

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "prism/compiler/content_hash.h"
+#include "prism/manifest/content_hash.h"
 
 namespace prism {
 namespace {

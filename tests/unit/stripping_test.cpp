@@ -13,7 +13,8 @@
 #include "prism/compiler/variant_stripping.h"
 #include "prism/runtime/frame_plan.h"
 #include "prism/runtime/renderer.h"
-#include "prism/runtime/variant_collector.h"
+#include "prism/tools/compiling_shader_provider.h"
+#include "prism/tools/variant_collector.h"
 #include "run_command.h"
 
 namespace prism::test {
@@ -34,7 +35,7 @@ std::string messages(const DiagnosticList& diagnostics) {
 
 CompileOptions testOptions() {
   CompileOptions options;
-  options.includes.shaderlibDir = IncludeResolver::defaultShaderlibDir();
+  options.includes.shaderlibDir = std::string(PRISM_SOURCE_DIR "/shaderlib");
   options.cacheDirectory = (fs::temp_directory_path() / "prism-stripping-test-cache").string();
   options.noteDescriptorLayouts = false;
   return options;
@@ -108,7 +109,7 @@ TEST(Stripping, AllVariantsKeepsMultiCompileAndOnlyTheMaterialsShaderFeatures) {
   entry.allVariants = true;
   entry.materialKeywords = {{"_GLOSSY"}};
   DiagnosticList d;
-  auto shader = runtime::loadKeywordModel(source(kFeatureLit), options, d);
+  auto shader = tools::CompilingShaderProvider(options).keywordModel(source(kFeatureLit), d);
   ASSERT_TRUE(shader) << messages(d);
   EXPECT_EQ(variantNames(*shader),
             (std::vector<std::string>{"0: _GLOSSY _DETAIL_RED", "0: VERTEXLIGHT_ON _GLOSSY _DETAIL_RED",
@@ -122,7 +123,7 @@ TEST(Stripping, AStaleCollectionIsAWarningAndAMissingShaderKeepsNothing) {
   options.keepOnly.emplace();
   options.keepOnly->addVariant("Custom/My First Lighting Shader", kTutorial, {1, "ForwardAdd", {"POINT", "SPOT"}});
   DiagnosticList d;
-  auto shader = runtime::loadKeywordModel(source(kTutorial), options, d);
+  auto shader = tools::CompilingShaderProvider(options).keywordModel(source(kTutorial), d);
   ASSERT_TRUE(shader);
   EXPECT_TRUE(variantNames(*shader).empty());
   EXPECT_EQ(messages(d), source(kTutorial) +
@@ -130,7 +131,7 @@ TEST(Stripping, AStaleCollectionIsAWarningAndAMissingShaderKeepsNothing) {
                              "does not make: is the collection out of date?\n");
   d = {};
   options.keepOnly = VariantCollection{};
-  ASSERT_TRUE(runtime::loadKeywordModel(source(kTutorial), options, d));
+  ASSERT_TRUE(tools::CompilingShaderProvider(options).keywordModel(source(kTutorial), d));
   EXPECT_EQ(messages(d), source(kTutorial) +
                              ": warning: shader 'Custom/My First Lighting Shader' is not in the variant collection: "
                              "every variant is stripped\n");
@@ -196,18 +197,21 @@ TEST(StrippingProperty, NeverRemovesAVariantARandomSceneSelects) {
     DiagnosticList d;
     auto scene = scene::parseScene(text, where, d);
     ASSERT_TRUE(scene) << messages(d);
-    auto collection = runtime::collectSceneVariants({*scene}, options, d);
+    auto collection = tools::collectSceneVariants({*scene}, options, d);
     ASSERT_TRUE(collection) << messages(d);
     EXPECT_FALSE(d.hasErrors()) << messages(d);
 
+    CompileOptions strippedOptions = options;
+    strippedOptions.keepOnly = *collection;
+    tools::CompilingShaderProvider compiler(strippedOptions);
+    runtime::RendererOptions renderer;
+    renderer.shaders.provider = &compiler;  // no embedded shaders, no manifest folder
     runtime::RenderOptions render;
-    render.compile = options;
-    render.compile.keepOnly = *collection;
     // Every scene is planned strictly against the stripped, compiled shaders;
     // every fifth is also rendered on Vulkan.
     auto meshes = runtime::loadSceneMeshes(*scene, d);
     ASSERT_TRUE(meshes);
-    runtime::ShaderCache stripped({}, render.compile);  // no embedded shaders, no manifest folder
+    runtime::ShaderCache stripped(renderer.shaders, scene->colorSpace);
     auto plan = runtime::planFrame(*scene, meshes->infos, stripped, render.plan, d);
     ASSERT_TRUE(plan) << messages(d);
     for (const CollectedShader& entry : collection->shaders) {
@@ -217,7 +221,7 @@ TEST(StrippingProperty, NeverRemovesAVariantARandomSceneSelects) {
       variantsSeen += entry.variants.size();
     }
     if (i % 5 == 0) {
-      auto result = runtime::renderScene(*scene, render, d);
+      auto result = runtime::renderScene(*scene, renderer, render, d);
       ASSERT_TRUE(result) << messages(d);
       EXPECT_EQ(result->validationMessages, std::vector<std::string>{});
       EXPECT_TRUE(result->stats.fallbacks.empty());

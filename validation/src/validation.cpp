@@ -134,13 +134,14 @@ ValidationCase Validator::runCase(const scene::Scene& scene, const std::string& 
   c.colorSpace = scene.colorSpace == scene::ColorSpace::Linear ? "linear" : "gamma";
   if (target) c.variants.push_back(*target);
 
+  runtime::RendererOptions renderer;
+  renderer.shaders.manifestDirectory = manifestDirectory;
+  renderer.device = options_.device;
   runtime::RenderOptions render;
-  render.manifestDirectory = manifestDirectory;
-  render.device = options_.device;
   render.floatTarget = true;
   render.plan.allowFallback = !strict;
   DiagnosticList renderDiagnostics;
-  const auto gpu = runtime::renderScene(scene, render, renderDiagnostics);
+  const auto gpu = runtime::renderScene(scene, renderer, render, renderDiagnostics);
   for (const Diagnostic& d : renderDiagnostics)
     if (d.severity == Severity::Error) c.failures.push_back("render: " + d.message);
   if (!gpu) return c;

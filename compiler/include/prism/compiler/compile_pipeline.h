@@ -92,9 +92,6 @@ std::optional<CompiledShader> expandShaderFile(const std::string& path, const Co
 bool writeCompiledShader(const CompiledShader& shader, const std::string& outputDirectory,
                          DiagnosticList& diagnostics);
 
-// "My Shader.shader" -> "My Shader.manifest.json"
-std::string manifestFileName(const std::string& shaderPath);
-
 struct BuildResult {
   CompileStats stats;
   bool upToDate = false;                // nothing needed doing

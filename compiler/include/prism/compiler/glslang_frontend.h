@@ -10,12 +10,9 @@
 
 #include "prism/compiler/source_files.h"
 #include "prism/diagnostics/diagnostic.h"
+#include "prism/manifest/reflection.h"
 
 namespace prism {
-
-enum class ShaderStage { Vertex, Fragment };
-
-const char* stageName(ShaderStage stage);  // "vertex", "fragment"
 
 struct StageSource {
   ShaderStage stage = ShaderStage::Vertex;

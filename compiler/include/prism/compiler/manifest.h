@@ -13,6 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "prism/compiler/reflection.h"
+#include "prism/manifest/manifest_files.h"
+#include "prism/manifest/reflection_json.h"
 #include "prism/compiler/shaderlab/ast.h"
 #include "prism/diagnostics/diagnostic.h"
 #include "prism/variants/expansion.h"
@@ -57,12 +59,6 @@ struct Manifest {
   std::map<std::string, ManifestBlob> blobs;  // by hash
 };
 
-std::string blobFileName(const std::string& hash);  // "blobs/<hash>.spv"
-
 nlohmann::ordered_json manifestJson(const Manifest& manifest);
-nlohmann::ordered_json reflectionJson(const StageReflection& reflection);
-
-// Reads the reflection back (for `prism reflect` and the runtime).
-std::optional<StageReflection> reflectionFromJson(const nlohmann::json& json, std::string& error);
 
 }  // namespace prism

@@ -1,8 +1,6 @@
 #pragma once
-// What a stage's SPIR-V exposes, read with SPIRV-Cross: uniform buffers with
-// every member's offset and size, textures with set and binding, stage inputs
-// and outputs with locations and HLSL semantics. The runtime builds pipeline
-// layouts and fills uniforms from this, never from hand-kept structs.
+// Reflection (prism/manifest/reflection.h) read from SPIR-V with SPIRV-Cross,
+// and the check that a vertex stage feeds its fragment stage.
 
 #include <cstdint>
 #include <optional>
@@ -10,48 +8,10 @@
 #include <vector>
 
 #include "prism/compiler/glslang_frontend.h"
+#include "prism/manifest/reflection.h"
 #include "prism/diagnostics/diagnostic.h"
 
 namespace prism {
-
-struct BufferMember {
-  std::string name;
-  std::string type;  // GLSL spelling, as spirv-cross --reflect: float, vec4, mat4, ...
-  uint32_t offset = 0;
-  uint32_t size = 0;  // bytes the member occupies, arrays included
-  std::vector<uint32_t> arraySizes;
-  uint32_t arrayStride = 0;   // 0 unless an array
-  uint32_t matrixStride = 0;  // 0 unless a matrix
-  bool rowMajor = false;
-};
-
-struct UniformBuffer {
-  std::string name;  // "$Global" for HLSL globals
-  uint32_t set = 0, binding = 0, size = 0;
-  std::vector<BufferMember> members;
-};
-
-struct TextureBinding {
-  std::string name;
-  std::string dimension;  // "2D", "3D", "Cube"
-  uint32_t set = 0, binding = 0;
-};
-
-struct StageVariable {
-  std::string name;
-  std::string type;
-  uint32_t location = 0;
-  std::string semantic;  // HLSL semantic as written, e.g. "TEXCOORD0"; may be empty
-};
-
-struct StageReflection {
-  ShaderStage stage = ShaderStage::Vertex;
-  std::string entryPoint;
-  std::vector<UniformBuffer> uniformBuffers;
-  std::vector<TextureBinding> textures;
-  std::vector<StageVariable> inputs, outputs;  // by location
-  std::optional<UniformBuffer> pushConstants;  // set and binding unused
-};
 
 // The stage comes from the module's entry point. nullopt (with a diagnostic at
 // `where`) if SPIRV-Cross cannot read the module or it is neither stage.

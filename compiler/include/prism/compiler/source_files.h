@@ -11,14 +11,13 @@
 #include <vector>
 
 #include "prism/diagnostics/diagnostic.h"
+#include "prism/diagnostics/read_file.h"
 
 namespace prism {
 
-// The whole file, or nullopt with "cannot open file" at `path`.
-std::optional<std::string> readSourceFile(const std::string& path, DiagnosticList& diagnostics);
-
 // `#include "name"` resolves relative to the including file's folder, then
-// in each -I folder in order, then in the bundled shader library.
+// in each -I folder in order, then in the bundled shader library (a program
+// names its place: an installed package gives Prism_SHADERLIB_DIR).
 struct IncludeResolver {
   std::vector<std::string> includeDirs;
   std::string shaderlibDir;
@@ -26,9 +25,6 @@ struct IncludeResolver {
   std::optional<std::string> resolve(const std::string& name, const std::string& includingFile) const;
   // The folders tried for `includingFile`, in order, for "not found" messages.
   std::vector<std::string> searchOrder(const std::string& includingFile) const;
-
-  // The shader library next to the executable's install, or PRISM_SHADERLIB.
-  static std::string defaultShaderlibDir();
 };
 
 class SourceFileCache {

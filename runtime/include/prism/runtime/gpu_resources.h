@@ -1,8 +1,9 @@
 #pragma once
-// RAII GPU objects: buffers, images, textures and samplers. Each owns its
-// Vulkan handles and memory (one allocation per object: Prism's scenes hold
-// few, small resources) and must be destroyed before its Context. All are
-// movable, none copyable; a default-constructed one is empty.
+// RAII GPU objects: buffers, images, textures and samplers, and DeviceHandle
+// for the objects that own no memory (shader modules, layouts, pipelines,
+// pools). Each owns its Vulkan handles and memory (one allocation per object:
+// Prism's scenes hold few, small resources) and must be destroyed before its
+// Context. All are movable, none copyable; a default-constructed one is empty.
 //
 // Constructors and uploads throw vk::Error (see vulkan_context.h).
 
@@ -10,10 +11,50 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 
 #include "prism/runtime/vulkan_context.h"
 
 namespace prism::vk {
+
+// A handle destroyed with vkDestroy*(device, handle, nullptr).
+template <typename Handle, void (*Destroy)(VkDevice, Handle, const VkAllocationCallbacks*)>
+class DeviceHandle {
+ public:
+  DeviceHandle() = default;
+  DeviceHandle(VkDevice device, Handle handle) : device_(device), handle_(handle) {}
+  ~DeviceHandle() { release(); }
+  DeviceHandle(DeviceHandle&& other) noexcept
+      : device_(other.device_), handle_(std::exchange(other.handle_, Handle(VK_NULL_HANDLE))) {}
+  DeviceHandle& operator=(DeviceHandle&& other) noexcept {
+    if (this != &other) {
+      release();
+      device_ = other.device_;
+      handle_ = std::exchange(other.handle_, Handle(VK_NULL_HANDLE));
+    }
+    return *this;
+  }
+  DeviceHandle(const DeviceHandle&) = delete;
+  DeviceHandle& operator=(const DeviceHandle&) = delete;
+
+  Handle handle() const { return handle_; }
+  explicit operator bool() const { return handle_ != VK_NULL_HANDLE; }
+
+ private:
+  void release() {
+    if (handle_ != VK_NULL_HANDLE) Destroy(device_, handle_, nullptr);
+    handle_ = VK_NULL_HANDLE;
+  }
+
+  VkDevice device_ = VK_NULL_HANDLE;
+  Handle handle_ = VK_NULL_HANDLE;
+};
+using ShaderModule = DeviceHandle<VkShaderModule, vkDestroyShaderModule>;
+using DescriptorSetLayout = DeviceHandle<VkDescriptorSetLayout, vkDestroyDescriptorSetLayout>;
+using PipelineLayout = DeviceHandle<VkPipelineLayout, vkDestroyPipelineLayout>;
+using Pipeline = DeviceHandle<VkPipeline, vkDestroyPipeline>;
+using PipelineCache = DeviceHandle<VkPipelineCache, vkDestroyPipelineCache>;
+using DescriptorPool = DeviceHandle<VkDescriptorPool, vkDestroyDescriptorPool>;
 
 enum class MemoryKind {
   HostVisible,  // host-coherent, mapped for the buffer's whole life: upload is a memcpy

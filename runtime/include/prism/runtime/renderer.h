@@ -1,31 +1,39 @@
 #pragma once
-// Renders a scene with Unity's forward path on Vulkan: executes the frame
-// plan (frame_plan.h) with pipelines, descriptor layouts and uniform contents
-// taken from each variant's reflection.
+// Renders scenes with Unity's forward path on Vulkan: executes the frame plan
+// (frame_plan.h) with pipelines, descriptor layouts and uniform contents taken
+// from each variant's reflection. A Renderer keeps the device, the shaders and
+// the pipelines from frame to frame; renderScene is one frame with a
+// Renderer of its own.
 
+#include <cstddef>
+#include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "prism/compiler/compile_pipeline.h"
 #include "prism/diagnostics/diagnostic.h"
 #include "prism/runtime/frame_plan.h"
 #include "prism/runtime/image.h"
 #include "prism/runtime/scene.h"
+#include "prism/runtime/shader_library.h"
 #include "prism/runtime/vulkan_context.h"
 
 namespace prism::runtime {
 
-struct RenderOptions {
-  EmbeddedShaders embeddedShaders;                // tried first (shader_library.h)
-  std::optional<std::string> manifestDirectory;  // then NAME.manifest.json here; else shaders compile on the fly
-  CompileOptions compile;                         // for compiling on the fly
+// What stays for the Renderer's life.
+struct RendererOptions {
+  // Embedded first, then NAME.manifest.json in the manifest folder, then the
+  // provider (tools only; without one a missing shader is an error).
+  ShaderSources shaders;
   vk::ContextOptions device;
+};
+
+// What one frame asks for.
+struct RenderOptions {
   PlanOptions plan;
   bool floatTarget = false;  // RGBA32F instead of 8 bits, for numerical checks
-  bool frameDebug = false;   // also keep the target after every draw
-  int timedFrames = 0;       // draw the frame this many more times and time each (benchmarks)
   // The falloff table (docs/SHADERLIB.md): texels and their storage precision.
   int falloffTableSize = 1024;
   TexelPrecision falloffPrecision = TexelPrecision::Float32;
@@ -67,13 +75,41 @@ struct RenderResult {
   Image image;  // as the target holds it: gamma-space values, or linear for float targets
   FrameStats stats;
   std::vector<DrawInfo> draws;
-  std::vector<Image> afterEachDraw;  // with frameDebug
-  std::vector<std::string> validationMessages;
-  // With timedFrames: seconds per frame (record, submit, wait for the GPU, read back).
-  std::vector<double> frameSeconds;
+  std::vector<std::string> validationMessages;  // raised since the previous frame
 };
 
-std::optional<RenderResult> renderScene(const scene::Scene& scene, const RenderOptions& options,
-                                        DiagnosticList& diagnostics);
+// A frame that has been drawn, to draw again while its resources live: frame
+// debugging (the target after each draw) and benchmarks (time per frame).
+class FrameReplay {
+ public:
+  virtual ~FrameReplay() = default;
+  virtual size_t drawCount() const = 0;
+  // Clears, draws the sky and the first `draws` draws, and reads the target
+  // back. A Vulkan failure ends the render with an error diagnostic.
+  virtual Image draw(size_t draws) = 0;
+};
+using FrameInspector = std::function<void(FrameReplay& frame)>;
+
+class Renderer {
+ public:
+  // The device is opened with the first frame, after its shaders are found.
+  explicit Renderer(RendererOptions options);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // One frame of `scene`. `inspect`, if given, is called with the frame once
+  // it has been drawn.
+  std::optional<RenderResult> render(const scene::Scene& scene, const RenderOptions& options,
+                                     DiagnosticList& diagnostics, const FrameInspector& inspect = {});
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+// One frame with a Renderer made for it.
+std::optional<RenderResult> renderScene(const scene::Scene& scene, const RendererOptions& renderer,
+                                        const RenderOptions& options, DiagnosticList& diagnostics);
 
 }  // namespace prism::runtime

@@ -1,9 +1,9 @@
 #pragma once
 // Shaders as the runtime sees them: a manifest's passes, their keyword space
 // for variant selection, and the SPIR-V and reflection of every blob. Loaded
-// from a manifest folder, from memory (embedded in the program), or compiled
-// on the fly from a .shader file; all go through the manifest's JSON, so the
-// paths cannot drift apart.
+// from a manifest folder, from memory (embedded in the program), or from a
+// ShaderProvider that tools pass in (shader_provider.h); all go through the
+// manifest's JSON (manifest_reader.h), so the paths cannot drift apart.
 
 #include <cstdint>
 #include <functional>
@@ -16,10 +16,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "prism/compiler/compile_pipeline.h"
-#include "prism/compiler/reflection.h"
 #include "prism/diagnostics/diagnostic.h"
+#include "prism/manifest/reflection.h"
 #include "prism/runtime/embedded_shaders.h"
+#include "prism/runtime/scene.h"
 #include "prism/variants/expansion.h"
 #include "prism/variants/selection.h"
 
@@ -71,35 +71,34 @@ std::optional<LoadedShader> loadManifestText(std::string_view manifestJson, cons
 // A shader embedded by `prism embed`.
 std::optional<LoadedShader> loadEmbeddedShader(const EmbeddedShader& shader, DiagnosticList& diagnostics);
 
-// Compiles `shaderPath` in memory (no files written).
-std::optional<LoadedShader> compileAndLoad(const std::string& shaderPath, const CompileOptions& options,
-                                           DiagnosticList& diagnostics);
+class ShaderProvider;
 
-// Parses and expands `shaderPath` without compiling: passes and keyword
-// spaces for choosing variants, no blobs (variants name none).
-std::optional<LoadedShader> loadKeywordModel(const std::string& shaderPath, const CompileOptions& options,
-                                             DiagnosticList& diagnostics);
-
-// Where compiled shaders come from, tried in this order by manifest name
-// (NAME.manifest.json for NAME.shader); a shader found in neither is compiled
-// on the fly.
+// Where compiled shaders come from, by manifest name (NAME.manifest.json for
+// NAME.shader): the embedded shaders, else the manifest folder when one is
+// given, else the provider. Without a provider (a game) a shader found in
+// neither is an error naming it: nothing is compiled at run time.
 struct ShaderSources {
   EmbeddedShaders embedded;
   std::optional<std::string> manifestDirectory;
+  ShaderProvider* provider = nullptr;  // not owned; must outlive the caches that use it
 };
 
-// Shaders by source path, each loaded once: from `sources`, or with
-// KeywordModelOnly only parsed and expanded (for planning, not drawing).
+// Shaders by source path, each loaded once: from `sources` (a provider builds
+// them for `colorSpace`), or with KeywordModelOnly the provider's keyword
+// model only (for planning, not drawing).
 class ShaderCache {
  public:
   enum class Load { Compiled, KeywordModelOnly };
-  ShaderCache(ShaderSources sources, CompileOptions options, Load load = Load::Compiled)
-      : sources_(std::move(sources)), options_(std::move(options)), load_(load) {}
+  explicit ShaderCache(ShaderSources sources, scene::ColorSpace colorSpace = scene::ColorSpace::Gamma,
+                       Load load = Load::Compiled)
+      : sources_(std::move(sources)), colorSpace_(colorSpace), load_(load) {}
   const LoadedShader* get(const std::string& shaderPath, DiagnosticList& diagnostics);
 
  private:
+  std::optional<LoadedShader> load(const std::string& shaderPath, DiagnosticList& diagnostics);
+
   ShaderSources sources_;
-  CompileOptions options_;
+  scene::ColorSpace colorSpace_;
   Load load_;
   std::map<std::string, std::unique_ptr<LoadedShader>> shaders_;
 };

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "prism/compiler/reflection.h"
+#include "prism/manifest/reflection.h"
 #include "prism/runtime/math.h"
 
 namespace prism::runtime {

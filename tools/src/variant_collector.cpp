@@ -1,14 +1,18 @@
-#include "prism/runtime/variant_collector.h"
+#include "prism/tools/variant_collector.h"
 
 #include "prism/runtime/frame_plan.h"
 #include "prism/runtime/shader_library.h"
+#include "prism/tools/compiling_shader_provider.h"
 
-namespace prism::runtime {
+namespace prism::tools {
+
+using namespace runtime;
 
 std::optional<VariantCollection> collectSceneVariants(const std::vector<scene::Scene>& scenes,
                                                       const CompileOptions& options, DiagnosticList& diagnostics) {
   VariantCollection out;
-  ShaderCache shaders({}, options, ShaderCache::Load::KeywordModelOnly);
+  CompilingShaderProvider parser(options);
+  ShaderCache shaders({{}, std::nullopt, &parser}, scene::ColorSpace::Gamma, ShaderCache::Load::KeywordModelOnly);
   bool ok = true;
   for (const scene::Scene& scene : scenes) {
     out.scenes.push_back(scene.file);
@@ -33,4 +37,4 @@ std::optional<VariantCollection> collectSceneVariants(const std::vector<scene::S
   return out;
 }
 
-}  // namespace prism::runtime
+}  // namespace prism::tools

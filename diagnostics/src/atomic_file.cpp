@@ -1,4 +1,4 @@
-#include "prism/compiler/atomic_file.h"
+#include "prism/diagnostics/atomic_file.h"
 
 #include <unistd.h>
 

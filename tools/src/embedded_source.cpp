@@ -1,16 +1,16 @@
-#include "prism/runtime/embedded_source.h"
+#include "prism/tools/embedded_source.h"
 
 #include <cctype>
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
 
-#include "prism/compiler/content_hash.h"
-#include "prism/compiler/source_files.h"
+#include "prism/diagnostics/read_file.h"
+#include "prism/manifest/content_hash.h"
 
 namespace fs = std::filesystem;
 
-namespace prism::runtime {
+namespace prism::tools {
 namespace {
 
 // A C string literal: printable ASCII as is, anything else as a three-digit
@@ -137,4 +137,4 @@ EmbeddedSource generateEmbeddedSource(const std::vector<ShaderToEmbed>& shaders,
   return out;
 }
 
-}  // namespace prism::runtime
+}  // namespace prism::tools

@@ -11,7 +11,7 @@
 #include "prism/diagnostics/diagnostic.h"
 #include "prism/runtime/scene.h"
 
-namespace prism::runtime {
+namespace prism::tools {
 
 // Variants in order of first use (scene order, then draw order); material
 // keyword sets in object order. A draw that only a fallback variant can serve
@@ -19,4 +19,4 @@ namespace prism::runtime {
 std::optional<VariantCollection> collectSceneVariants(const std::vector<scene::Scene>& scenes,
                                                       const CompileOptions& options, DiagnosticList& diagnostics);
 
-}  // namespace prism::runtime
+}  // namespace prism::tools

@@ -1,4 +1,4 @@
-#include "prism/compiler/content_hash.h"
+#include "prism/manifest/content_hash.h"
 
 #include <algorithm>
 #include <cstring>

@@ -1,9 +1,10 @@
 #pragma once
 // Writes the C++ that embeds compiled shaders in a program (`prism embed`):
 // a source defining each manifest and its blobs as constant byte arrays and
-// an accessor returning them as EmbeddedShaders (embedded_shaders.h), and a
-// header declaring the accessor. Everything is constant-initialized, so the
-// accessor works even during static initialization.
+// an accessor returning them as prism::runtime::EmbeddedShaders
+// (prism/runtime/embedded_shaders.h), and a header declaring the accessor.
+// Everything is constant-initialized, so the accessor works even during
+// static initialization. Reads manifests only: no compiler, no runtime.
 
 #include <optional>
 #include <string>
@@ -11,7 +12,7 @@
 
 #include "prism/diagnostics/diagnostic.h"
 
-namespace prism::runtime {
+namespace prism::tools {
 
 struct ShaderToEmbed {
   std::string manifestName;  // "My Shader.manifest.json"
@@ -33,4 +34,4 @@ struct EmbeddedSource {
 // `function` is a qualified C++ name; its namespaces are opened around it.
 EmbeddedSource generateEmbeddedSource(const std::vector<ShaderToEmbed>& shaders, const std::string& function);
 
-}  // namespace prism::runtime
+}  // namespace prism::tools

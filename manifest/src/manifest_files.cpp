@@ -1,0 +1,13 @@
+#include "prism/manifest/manifest_files.h"
+
+#include <filesystem>
+
+namespace prism {
+
+std::string manifestFileName(const std::string& shaderPath) {
+  return std::filesystem::path(shaderPath).stem().string() + ".manifest.json";
+}
+
+std::string blobFileName(const std::string& hash) { return "blobs/" + hash + ".spv"; }
+
+}  // namespace prism

@@ -1,0 +1,78 @@
+#include "texture_cache.h"
+
+#include <array>
+#include <optional>
+#include <vector>
+
+namespace prism::runtime {
+namespace {
+
+Image toLinear(Image image) {
+  for (size_t i = 0; i < image.pixels.size(); ++i)
+    if (i % 4 != 3) image.pixels[i] = static_cast<float>(gammaToLinear(image.pixels[i]));
+  return image;
+}
+
+}  // namespace
+
+GpuTexture& TextureCache::get(const TextureSource& source) {
+  const std::string key = std::to_string(static_cast<int>(source.kind)) + ":" + source.name + ":" +
+                          std::to_string(source.light) + (source.repeat ? "r" : "c");
+  if (auto it = textures_.find(key); it != textures_.end()) return it->second;
+  const bool linearScene = scene_.colorSpace == scene::ColorSpace::Linear;
+  std::vector<Image> layers;
+  DiagnosticList& d = diagnostics_;
+  auto fail = [&](const std::string& why) -> GpuTexture& { throw vk::Error(why); };
+  switch (source.kind) {
+    case TextureSource::Kind::Default: {
+      auto image = defaultTexture(source.name);
+      if (!image) return fail("unknown default texture '" + source.name + "'");
+      // Colour defaults are sRGB values, like textures imported as colour.
+      layers.push_back(linearScene && source.name != "bump" ? toLinear(*image) : *image);
+      break;
+    }
+    case TextureSource::Kind::File: {
+      auto image = loadPng(source.name, d);
+      if (!image) return fail("cannot load texture '" + source.name + "'");
+      // Unity's uv (0, 0) is the bottom-left of the picture; Vulkan's v = 0 is its first row.
+      layers.push_back(flipRows(linearScene ? toLinear(*image) : *image));
+      break;
+    }
+    case TextureSource::Kind::Falloff:
+      layers.push_back(withPrecision(falloffTable(falloffTableSize_), falloffPrecision_));
+      break;
+    case TextureSource::Kind::DefaultSpotCookie: layers.push_back(defaultSpotCookie()); break;
+    case TextureSource::Kind::LightCookie2D: {
+      auto image = loadPng(source.name, d);
+      if (!image) return fail("cannot load cookie '" + source.name + "'");
+      layers.push_back(flipRows(*image));
+      break;
+    }
+    case TextureSource::Kind::LightCookieCube: {
+      const scene::Cookie& cookie = *scene_.lights[source.light].cookie;
+      std::optional<CubeImage> cube;
+      if (cookie.cross) {
+        cube = loadCubeCross(cookie.image, d);
+      } else {
+        std::array<std::string, 6> faces;
+        for (size_t i = 0; i < 6 && i < cookie.faces.size(); ++i) faces[i] = cookie.faces[i];
+        cube = loadCubeFaces(faces, d);
+      }
+      if (!cube) return fail("cannot load the cube cookie of light '" + scene_.lights[source.light].name + "'");
+      for (const Image& face : cube->faces) layers.push_back(face);
+      break;
+    }
+  }
+  const Image& first = layers.front();
+  std::vector<float> texels;
+  for (const Image& layer : layers) texels.insert(texels.end(), layer.pixels.begin(), layer.pixels.end());
+  GpuTexture gpu;
+  gpu.texture = vk::Texture(context_, first.width, first.height, VK_FORMAT_R32G32B32A32_SFLOAT,
+                            layers.size() == 6 ? vk::TextureType::Cube : vk::TextureType::Texture2D);
+  gpu.texture.upload(texels.data(), texels.size() * sizeof(float));
+  gpu.sampler = vk::Sampler(context_, vk::Filter::Linear,
+                            source.repeat ? vk::AddressMode::Repeat : vk::AddressMode::ClampToEdge);
+  return textures_[key] = std::move(gpu);
+}
+
+}  // namespace prism::runtime

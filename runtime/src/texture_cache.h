@@ -1,0 +1,40 @@
+#pragma once
+// The textures of one frame, each made once: files, Unity's defaults, the
+// falloff table, light cookies (2D and cube), converted for the scene's
+// colour space and uploaded with their samplers.
+
+#include <map>
+#include <string>
+
+#include "prism/runtime/frame_plan.h"
+#include "prism/runtime/gpu_resources.h"
+#include "prism/runtime/image.h"
+#include "prism/runtime/scene.h"
+
+namespace prism::runtime {
+
+struct GpuTexture {
+  vk::Texture texture;
+  vk::Sampler sampler;
+};
+
+class TextureCache {
+ public:
+  TextureCache(vk::Context& context, const scene::Scene& scene, int falloffTableSize, TexelPrecision falloffPrecision,
+               DiagnosticList& diagnostics)
+      : context_(context), scene_(scene), falloffTableSize_(falloffTableSize), falloffPrecision_(falloffPrecision),
+        diagnostics_(diagnostics) {}
+
+  // Throws vk::Error when the texture cannot be read or made.
+  GpuTexture& get(const TextureSource& source);
+
+ private:
+  vk::Context& context_;
+  const scene::Scene& scene_;
+  int falloffTableSize_;
+  TexelPrecision falloffPrecision_;
+  DiagnosticList& diagnostics_;
+  std::map<std::string, GpuTexture> textures_;
+};
+
+}  // namespace prism::runtime

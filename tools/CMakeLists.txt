@@ -1,0 +1,22 @@
+# Build-time libraries above the compiler and the runtime: what tools (the
+# prism CLI, validation, tests, benchmarks) use and a game never links.
+#
+# prism_embed: `prism embed`'s code generator. It reads manifests only, so
+# prism_bootstrap (cli/), which builds the runtime's own shaders before the
+# runtime exists, can link it.
+add_library(prism_embed src/embedded_source.cpp)
+target_include_directories(prism_embed PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(prism_embed PUBLIC prism_manifest prism_diagnostics PRIVATE prism_warnings)
+
+# prism_tools: compiling shaders on the fly as a runtime ShaderProvider, and
+# the variant collector (`prism collect`), which plans frames over keyword
+# models.
+add_library(prism_tools
+  src/compiling_shader_provider.cpp
+  src/variant_collector.cpp
+)
+target_include_directories(prism_tools PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(prism_tools PROPERTIES EXPORT_NAME tools)
+add_library(Prism::tools ALIAS prism_tools)
+target_link_libraries(prism_tools PUBLIC prism_compiler prism_runtime PRIVATE $<BUILD_INTERFACE:prism_warnings>)
