@@ -29,6 +29,7 @@ add_executable(prism_unit_tests
   unit/depfile_test.cpp
   unit/embed_test.cpp
   unit/embedded_build_test.cpp
+  unit/renderer_test.cpp
   unit/mesh_test.cpp
   unit/image_test.cpp
   unit/lighting_test.cpp

@@ -17,7 +17,7 @@ const char* const kUsage = R"(usage: prism embed [options] MANIFEST... -o OUT.cp
 Writes a C++ source holding each manifest written by prism compile and every
 blob it names as constant byte arrays, and a function NAME returning them as
 prism::runtime::EmbeddedShaders (prism/runtime/embedded_shaders.h). Pass the
-result to prism::runtime::RenderOptions::embeddedShaders, or load one with
+result to prism::runtime::RendererOptions::shaders.embedded, or load one with
 loadEmbeddedShader (prism/runtime/shader_library.h).
 
 options:
