@@ -35,7 +35,7 @@ target_compile_definitions(prism_compiler PRIVATE
   ENABLE_HLSL
   PRISM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(prism_compiler
-  PUBLIC prism_manifest prism_variants prism_diagnostics nlohmann_json::nlohmann_json Threads::Threads
+  PUBLIC prism_manifest prism_variants prism_io prism_diagnostics nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE $<BUILD_INTERFACE:prism_warnings>
           glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits glslang::HLSL
           SPIRV-Tools-opt SPIRV-Tools-static

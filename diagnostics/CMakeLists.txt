@@ -1,8 +1,6 @@
 add_library(prism_diagnostics
   src/diagnostic.cpp
   src/json_document.cpp
-  src/read_file.cpp
-  src/atomic_file.cpp
 )
 target_include_directories(prism_diagnostics PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

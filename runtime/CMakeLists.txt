@@ -1,23 +1,15 @@
-# The renderer a game links, and its scene model. Vulkan comes through the
-# loader (libvulkan); lavapipe is the default device. No compiler: shaders
-# arrive compiled (embedded or as manifests), or from a ShaderProvider that
-# tools pass in (tools/).
+# The Vulkan forward renderer a game links, over the scene model (scene/).
+# Vulkan comes through the loader (libvulkan); lavapipe is the default device.
+# No compiler: shaders arrive compiled (embedded or as manifests), or from a
+# ShaderProvider that tools pass in (tools/).
 find_package(Vulkan REQUIRED)
 
 add_library(prism_runtime
-  src/math.cpp
-  src/mesh.cpp
-  src/image.cpp
-  src/stb_impl.cpp
   src/vulkan_context.cpp
   src/gpu_resources.cpp
   src/render_target.cpp
-  src/scene_loader.cpp
-  src/light_assignment.cpp
-  src/spherical_harmonics.cpp
   src/manifest_reader.cpp
   src/shader_library.cpp
-  src/procedural_sky.cpp
   src/frame_plan.cpp
   src/uniform_writer.cpp
   src/descriptors.cpp
@@ -30,7 +22,6 @@ add_library(prism_runtime
   src/sky_pass.cpp
   src/frame_stats.cpp
   src/renderer.cpp
-  src/image_compare.cpp
 )
 target_include_directories(prism_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -38,7 +29,7 @@ set_target_properties(prism_runtime PROPERTIES EXPORT_NAME runtime)
 add_library(Prism::runtime ALIAS prism_runtime)
 target_compile_features(prism_runtime PUBLIC cxx_std_17)
 target_link_libraries(prism_runtime
-  PUBLIC prism_manifest prism_variants prism_diagnostics Vulkan::Vulkan
+  PUBLIC prism_manifest prism_scene prism_variants prism_diagnostics Vulkan::Vulkan
   PRIVATE $<BUILD_INTERFACE:prism_warnings>)
 
 # The runtime's own shaders (the procedural sky) are build outputs, embedded

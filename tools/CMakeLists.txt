@@ -6,7 +6,7 @@
 # runtime exists, can link it.
 add_library(prism_embed src/embedded_source.cpp)
 target_include_directories(prism_embed PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(prism_embed PUBLIC prism_manifest prism_diagnostics PRIVATE prism_warnings)
+target_link_libraries(prism_embed PUBLIC prism_manifest prism_io prism_diagnostics PRIVATE prism_warnings)
 
 # prism_tools: compiling shaders on the fly as a runtime ShaderProvider, and
 # the variant collector (`prism collect`), which plans frames over keyword

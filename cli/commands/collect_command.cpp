@@ -7,7 +7,7 @@
 #include "../diagnostics_output.h"
 #include "../shaderlib_location.h"
 #include "commands.h"
-#include "prism/diagnostics/atomic_file.h"
+#include "prism/io/atomic_file.h"
 #include "prism/tools/variant_collector.h"
 
 namespace prism::cli {

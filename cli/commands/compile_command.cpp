@@ -11,7 +11,7 @@
 #include "../diagnostics_output.h"
 #include "../shaderlib_location.h"
 #include "commands.h"
-#include "prism/diagnostics/atomic_file.h"
+#include "prism/io/atomic_file.h"
 #include "prism/compiler/compile_cache.h"
 #include "prism/compiler/compile_pipeline.h"
 #include "prism/compiler/depfile.h"

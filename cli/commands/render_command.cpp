@@ -9,7 +9,7 @@
 #include "../diagnostics_output.h"
 #include "../shaderlib_location.h"
 #include "commands.h"
-#include "prism/diagnostics/atomic_file.h"
+#include "prism/io/atomic_file.h"
 #include "prism/runtime/renderer.h"
 #include "prism/tools/compiling_shader_provider.h"
 
@@ -142,7 +142,7 @@ int runRenderCommand(const std::vector<std::string>& args) {
   DiagnosticList diagnostics;
   auto scene = scene::loadScene(parsed->positional[0], diagnostics);
   std::optional<runtime::RenderResult> result;
-  std::vector<Image> afterEachDraw;  // with --frame-debug: the target after each draw
+  std::vector<scene::Image> afterEachDraw;  // with --frame-debug: the target after each draw
   const runtime::FrameInspector keepEachDraw = [&](runtime::FrameReplay& frame) {
     for (size_t k = 1; k <= frame.drawCount(); ++k) afterEachDraw.push_back(frame.draw(k));
   };
@@ -153,10 +153,10 @@ int runRenderCommand(const std::vector<std::string>& args) {
       diagnostics.error({parsed->positional[0], 0, 0}, "Vulkan validation: " + message);
     std::error_code ignored;
     if (frameDebug) std::filesystem::create_directories(*frameDebug, ignored);
-    if (!diagnostics.hasErrors()) writePng(result->image, *output, diagnostics);
+    if (!diagnostics.hasErrors()) scene::writePng(result->image, *output, diagnostics);
     if (frameDebug && !diagnostics.hasErrors()) {
       for (size_t i = 0; i < afterEachDraw.size(); ++i)
-        writePng(afterEachDraw[i], *frameDebug + "/draw-" + std::to_string(i) + ".png", diagnostics);
+        scene::writePng(afterEachDraw[i], *frameDebug + "/draw-" + std::to_string(i) + ".png", diagnostics);
       std::string why;
       if (!writeFileAtomically(*frameDebug + "/draws.json", drawsJson(*result).dump(2) + "\n", why))
         diagnostics.error({*frameDebug, 0, 0}, why);

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "prism/diagnostics/atomic_file.h"
+#include "prism/io/atomic_file.h"
 #include "prism/manifest/content_hash.h"
 #include "prism/compiler/manifest.h"
 

@@ -8,7 +8,7 @@
 namespace prism::runtime {
 namespace {
 
-using math::Mat4;
+using scene::Mat4;
 
 // A transform with a negative determinant mirrors: its triangles wind the other way.
 bool mirrors(const Mat4& m) {
@@ -34,7 +34,7 @@ vk::DescriptorPool createPool(VkDevice device, size_t drawCount) {
 }  // namespace
 
 FrameResources::FrameResources(vk::Context& context, const scene::Scene& scene, const FramePlan& plan,
-                               const std::vector<Mesh>& meshes, PipelineCache& pipelines,
+                               const std::vector<scene::Mesh>& meshes, PipelineCache& pipelines,
                                const vk::RenderTarget& target, TextureCache& textures)
     : context_(context), scene_(scene), meshes_(meshes), pool_(createPool(context.device(), plan.draws.size())) {
   const VkDevice device = context.device();
@@ -110,7 +110,7 @@ GpuMesh& FrameResources::meshFor(const PlannedDraw& draw, size_t drawIndex) {
   std::vector<float> vertices;
   std::vector<uint32_t> indices;
   for (size_t object : draw.objects) {
-    const Mesh& mesh = meshes_[object];
+    const scene::Mesh& mesh = meshes_[object];
     const Mat4 world = scene_.objects[object].localToWorld();
     const uint32_t base = static_cast<uint32_t>(vertices.size() / kVertexFloats);
     const std::vector<float> v = vertexData(mesh, batched ? &world : nullptr);

@@ -13,9 +13,9 @@
 #include "texture_cache.h"
 #include "prism/runtime/frame_plan.h"
 #include "prism/runtime/gpu_resources.h"
-#include "prism/runtime/mesh.h"
+#include "prism/scene/mesh.h"
 #include "prism/runtime/render_target.h"
-#include "prism/runtime/scene.h"
+#include "prism/scene/scene.h"
 
 namespace prism::runtime {
 
@@ -35,7 +35,7 @@ class FrameResources {
  public:
   // Throws vk::Error.
   FrameResources(vk::Context& context, const scene::Scene& scene, const FramePlan& plan,
-                 const std::vector<Mesh>& meshes, PipelineCache& pipelines, const vk::RenderTarget& target,
+                 const std::vector<scene::Mesh>& meshes, PipelineCache& pipelines, const vk::RenderTarget& target,
                  TextureCache& textures);
 
   VkDescriptorPool pool() const { return pool_.handle(); }
@@ -48,7 +48,7 @@ class FrameResources {
 
   vk::Context& context_;
   const scene::Scene& scene_;
-  const std::vector<Mesh>& meshes_;
+  const std::vector<scene::Mesh>& meshes_;
   vk::DescriptorPool pool_;
   vk::Buffer uniforms_;
   std::map<size_t, GpuMesh> objectMeshes_, batchMeshes_;

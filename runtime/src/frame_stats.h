@@ -4,7 +4,7 @@
 
 #include "prism/runtime/frame_plan.h"
 #include "prism/runtime/renderer.h"
-#include "prism/runtime/scene.h"
+#include "prism/scene/scene.h"
 
 namespace prism::runtime {
 

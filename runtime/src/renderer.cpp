@@ -10,6 +10,7 @@
 #include "sky_pass.h"
 #include "texture_cache.h"
 #include "prism/runtime/render_target.h"
+#include "prism/scene/color_space.h"
 
 namespace prism::runtime {
 namespace {
@@ -23,7 +24,7 @@ class RecordedFrame final : public FrameReplay {
       : context_(context), target_(target), scene_(scene), sky_(sky), resources_(resources) {}
 
   size_t drawCount() const override { return resources_.draws().size(); }
-  Image draw(size_t drawCount) override;
+  scene::Image draw(size_t drawCount) override;
   size_t pipelinesBound() const { return pipelinesBound_; }
 
  private:
@@ -35,12 +36,12 @@ class RecordedFrame final : public FrameReplay {
   size_t pipelinesBound_ = 0;
 };
 
-Image RecordedFrame::draw(size_t drawCount) {
-  const math::Vec4 bg = scene_.camera.background;
+scene::Image RecordedFrame::draw(size_t drawCount) {
+  const scene::Vec4 bg = scene_.camera.background;
   const bool linearTarget = scene_.colorSpace == scene::ColorSpace::Linear;
   const std::array<float, 4> clear = {
-      float(linearTarget ? gammaToLinear(bg.x) : bg.x), float(linearTarget ? gammaToLinear(bg.y) : bg.y),
-      float(linearTarget ? gammaToLinear(bg.z) : bg.z), float(bg.w)};
+      float(linearTarget ? scene::srgbToLinear(bg.x) : bg.x), float(linearTarget ? scene::srgbToLinear(bg.y) : bg.y),
+      float(linearTarget ? scene::srgbToLinear(bg.z) : bg.z), float(bg.w)};
   const std::vector<BoundDraw>& draws = resources_.draws();
   pipelinesBound_ = 0;
   context_.submitAndWait([&](VkCommandBuffer cmd) {
@@ -65,7 +66,7 @@ Image RecordedFrame::draw(size_t drawCount) {
     target_.end(cmd);
   });
   const vk::Pixels pixels = target_.readback();
-  Image image;
+  scene::Image image;
   image.width = static_cast<int>(pixels.width);
   image.height = static_cast<int>(pixels.height);
   if (!pixels.rgba32f.empty()) {

@@ -5,7 +5,7 @@
 #include <functional>
 
 #include "manifest_reader.h"
-#include "prism/diagnostics/read_file.h"
+#include "prism/io/read_file.h"
 #include "prism/manifest/content_hash.h"
 #include "prism/manifest/manifest_files.h"
 #include "prism/runtime/shader_provider.h"

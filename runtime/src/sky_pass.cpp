@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "prism/runtime/procedural_sky.h"
+#include "prism/scene/procedural_sky.h"
 #include "prism/runtime/uniform_writer.h"
 #include "prism_runtime_shaders.h"
 
@@ -31,16 +31,16 @@ SkyPass::SkyPass(vk::Context& context, const LoadedShader& sky, PipelineCache& p
 
   // Uniforms: only the fragment stage reads any.
   const scene::ProceduralSky& s = *scene.ambient.sky;
-  math::Vec3 sunDirection, sunColor;
-  skySun(scene, sunDirection, sunColor);
+  scene::Vec3 sunDirection, sunColor;
+  scene::skySun(scene, sunDirection, sunColor);
   const bool gammaOutput = scene.colorSpace == scene::ColorSpace::Gamma;
   const StageReflection& fragment = *program_->reflection[1];
   std::vector<uint8_t> bytes;
   VkDeviceSize size = 16;
   for (const UniformBuffer& block : fragment.uniformBuffers) {
     UniformWriter writer(block);
-    writer.setMatrix("_InverseViewProjection", math::inverse(plan.projection * plan.view));
-    auto linear = [&](math::Vec3 c) { return std::vector<double>{c.x, c.y, c.z}; };
+    writer.setMatrix("_InverseViewProjection", scene::inverse(plan.projection * plan.view));
+    auto linear = [&](scene::Vec3 c) { return std::vector<double>{c.x, c.y, c.z}; };
     writer.set("_SkyZenith", linear(s.zenith));
     writer.set("_SkyHorizon", linear(s.horizon));
     writer.set("_SkyGround", linear(s.ground));

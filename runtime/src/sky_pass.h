@@ -12,7 +12,7 @@
 #include "prism/runtime/frame_plan.h"
 #include "prism/runtime/gpu_resources.h"
 #include "prism/runtime/render_target.h"
-#include "prism/runtime/scene.h"
+#include "prism/scene/scene.h"
 #include "prism/runtime/shader_library.h"
 
 namespace prism::runtime {

@@ -8,8 +8,8 @@
 
 #include "prism/runtime/frame_plan.h"
 #include "prism/runtime/gpu_resources.h"
-#include "prism/runtime/image.h"
-#include "prism/runtime/scene.h"
+#include "prism/scene/image.h"
+#include "prism/scene/scene.h"
 
 namespace prism::runtime {
 
@@ -20,7 +20,7 @@ struct GpuTexture {
 
 class TextureCache {
  public:
-  TextureCache(vk::Context& context, const scene::Scene& scene, int falloffTableSize, TexelPrecision falloffPrecision,
+  TextureCache(vk::Context& context, const scene::Scene& scene, int falloffTableSize, scene::TexelPrecision falloffPrecision,
                DiagnosticList& diagnostics)
       : context_(context), scene_(scene), falloffTableSize_(falloffTableSize), falloffPrecision_(falloffPrecision),
         diagnostics_(diagnostics) {}
@@ -32,7 +32,7 @@ class TextureCache {
   vk::Context& context_;
   const scene::Scene& scene_;
   int falloffTableSize_;
-  TexelPrecision falloffPrecision_;
+  scene::TexelPrecision falloffPrecision_;
   DiagnosticList& diagnostics_;
   std::map<std::string, GpuTexture> textures_;
 };

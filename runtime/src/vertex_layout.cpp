@@ -10,8 +10,8 @@
 namespace prism::runtime {
 namespace {
 
-using math::Mat4;
-using math::Vec3;
+using scene::Mat4;
+using scene::Vec3;
 
 struct AttributeSlot {
   uint32_t offset;
@@ -31,16 +31,16 @@ std::optional<AttributeSlot> attributeFor(const std::string& semantic) {
 
 }  // namespace
 
-std::vector<float> vertexData(const Mesh& mesh, const Mat4* toWorld) {
+std::vector<float> vertexData(const scene::Mesh& mesh, const Mat4* toWorld) {
   std::vector<float> out;
   out.reserve(mesh.positions.size() * kVertexFloats);
-  const Mat4 normalMatrix = toWorld ? math::transpose(math::inverse(*toWorld)) : Mat4::identity();
+  const Mat4 normalMatrix = toWorld ? scene::transpose(scene::inverse(*toWorld)) : Mat4::identity();
   for (size_t i = 0; i < mesh.positions.size(); ++i) {
     Vec3 p = mesh.positions[i];
     Vec3 n = i < mesh.normals.size() ? mesh.normals[i] : Vec3{0, 1, 0};
     if (toWorld) {
-      p = math::transformPoint(*toWorld, p);
-      n = math::normalize(math::transformDirection(normalMatrix, n));
+      p = scene::transformPoint(*toWorld, p);
+      n = scene::normalize(scene::transformDirection(normalMatrix, n));
     }
     const auto uv = i < mesh.uvs.size() ? mesh.uvs[i] : std::array<double, 2>{0, 0};
     const float v[kVertexFloats] = {float(p.x), float(p.y), float(p.z), float(n.x), float(n.y), float(n.z),

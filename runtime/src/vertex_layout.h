@@ -9,15 +9,15 @@
 #include <vector>
 
 #include "prism/manifest/reflection.h"
-#include "prism/runtime/math.h"
-#include "prism/runtime/mesh.h"
+#include "prism/scene/math.h"
+#include "prism/scene/mesh.h"
 
 namespace prism::runtime {
 
 constexpr uint32_t kVertexFloats = 16;
 
 // The mesh's vertices in this layout; with `toWorld`, transformed (batching).
-std::vector<float> vertexData(const Mesh& mesh, const math::Mat4* toWorld);
+std::vector<float> vertexData(const scene::Mesh& mesh, const scene::Mat4* toWorld);
 
 // One attribute per input of the vertex stage; throws vk::Error for a
 // semantic the meshes do not provide.

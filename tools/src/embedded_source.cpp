@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "prism/diagnostics/read_file.h"
+#include "prism/io/read_file.h"
 #include "prism/manifest/content_hash.h"
 
 namespace fs = std::filesystem;

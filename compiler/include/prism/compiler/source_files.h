@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "prism/diagnostics/diagnostic.h"
-#include "prism/diagnostics/read_file.h"
+#include "prism/io/read_file.h"
 
 namespace prism {
 

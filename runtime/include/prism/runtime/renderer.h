@@ -15,9 +15,9 @@
 
 #include "prism/diagnostics/diagnostic.h"
 #include "prism/runtime/frame_plan.h"
-#include "prism/runtime/image.h"
-#include "prism/runtime/scene.h"
 #include "prism/runtime/shader_library.h"
+#include "prism/scene/image.h"
+#include "prism/scene/scene.h"
 #include "prism/runtime/vulkan_context.h"
 
 namespace prism::runtime {
@@ -36,7 +36,7 @@ struct RenderOptions {
   bool floatTarget = false;  // RGBA32F instead of 8 bits, for numerical checks
   // The falloff table (docs/SHADERLIB.md): texels and their storage precision.
   int falloffTableSize = 1024;
-  TexelPrecision falloffPrecision = TexelPrecision::Float32;
+  scene::TexelPrecision falloffPrecision = scene::TexelPrecision::Float32;
 };
 
 struct DrawInfo {
@@ -72,7 +72,7 @@ struct FrameStats {
 };
 
 struct RenderResult {
-  Image image;  // as the target holds it: gamma-space values, or linear for float targets
+  scene::Image image;  // as the target holds it: gamma-space values, or linear for float targets
   FrameStats stats;
   std::vector<DrawInfo> draws;
   std::vector<std::string> validationMessages;  // raised since the previous frame
@@ -86,7 +86,7 @@ class FrameReplay {
   virtual size_t drawCount() const = 0;
   // Clears, draws the sky and the first `draws` draws, and reads the target
   // back. A Vulkan failure ends the render with an error diagnostic.
-  virtual Image draw(size_t draws) = 0;
+  virtual scene::Image draw(size_t draws) = 0;
 };
 using FrameInspector = std::function<void(FrameReplay& frame)>;
 

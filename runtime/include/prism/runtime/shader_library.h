@@ -19,7 +19,7 @@
 #include "prism/diagnostics/diagnostic.h"
 #include "prism/manifest/reflection.h"
 #include "prism/runtime/embedded_shaders.h"
-#include "prism/runtime/scene.h"
+#include "prism/scene/scene.h"
 #include "prism/variants/expansion.h"
 #include "prism/variants/selection.h"
 

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "prism/diagnostics/diagnostic.h"
-#include "prism/runtime/scene.h"
+#include "prism/scene/scene.h"
 #include "prism/runtime/shader_library.h"
 
 namespace prism::runtime {

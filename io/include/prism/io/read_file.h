@@ -1,5 +1,5 @@
 #pragma once
-// Reads a whole input file; a failure is a diagnostic, never an exception.
+// Reading a whole input file, with the problem reported where the file is.
 
 #include <optional>
 #include <string>

@@ -1,4 +1,4 @@
-#include "prism/diagnostics/read_file.h"
+#include "prism/io/read_file.h"
 
 #include <fstream>
 #include <sstream>
