@@ -18,6 +18,7 @@ target_include_directories(prism_scene PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(prism_scene PROPERTIES EXPORT_NAME scene)
 add_library(Prism::scene ALIAS prism_scene)
+target_compile_features(prism_scene PUBLIC cxx_std_17)
 target_link_libraries(prism_scene
   PUBLIC prism_io prism_diagnostics
   PRIVATE $<BUILD_INTERFACE:prism_warnings>)
