@@ -16,6 +16,8 @@
 #include "accuracy_plot.h"
 #include "prism/reference/reference_comparison.h"
 #include "prism/runtime/renderer.h"
+#include "prism/scene/unity_textures.h"
+#include "prism/scene/sampling.h"
 #include "prism/tools/compiling_shader_provider.h"
 #include "timed_frames.h"
 

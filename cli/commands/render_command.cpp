@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "prism/io/atomic_file.h"
 #include "prism/runtime/renderer.h"
+#include "prism/scene/png.h"
 #include "prism/tools/compiling_shader_provider.h"
 
 namespace prism::cli {

@@ -14,6 +14,7 @@
 #include "prism/io/atomic_file.h"
 #include "prism/validation/report_format.h"
 #include "prism/validation/validation.h"
+#include "prism/scene/png.h"
 
 namespace prism::cli {
 namespace {

@@ -5,6 +5,9 @@
 #include <vector>
 
 #include "prism/scene/color_space.h"
+#include "prism/scene/cube_image.h"
+#include "prism/scene/png.h"
+#include "prism/scene/unity_textures.h"
 
 namespace prism::runtime {
 namespace {

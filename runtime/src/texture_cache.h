@@ -9,6 +9,7 @@
 #include "prism/runtime/frame_plan.h"
 #include "prism/runtime/gpu_resources.h"
 #include "prism/scene/image.h"
+#include "prism/scene/sampling.h"
 #include "prism/scene/scene.h"
 
 namespace prism::runtime {

@@ -16,9 +16,10 @@
 #include "prism/diagnostics/diagnostic.h"
 #include "prism/runtime/frame_plan.h"
 #include "prism/runtime/shader_library.h"
-#include "prism/scene/image.h"
-#include "prism/scene/scene.h"
 #include "prism/runtime/vulkan_context.h"
+#include "prism/scene/image.h"
+#include "prism/scene/sampling.h"
+#include "prism/scene/scene.h"
 
 namespace prism::runtime {
 
