@@ -4,6 +4,7 @@
 add_library(prism_manifest
   src/content_hash.cpp
   src/manifest_files.cpp
+  src/reflection.cpp
   src/reflection_json.cpp
 )
 target_include_directories(prism_manifest PUBLIC

@@ -69,8 +69,6 @@ std::vector<StageVariable> variablesFromJson(const json& list) {
 
 }  // namespace
 
-const char* stageName(ShaderStage stage) { return stage == ShaderStage::Vertex ? "vertex" : "fragment"; }
-
 ordered_json reflectionJson(const StageReflection& r) {
   ordered_json j;
   j["stage"] = stageName(r.stage);

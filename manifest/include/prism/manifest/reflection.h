@@ -1,9 +1,8 @@
 #pragma once
-// What a stage's SPIR-V exposes: uniform buffers with every member's offset
-// and size, textures with set and binding, stage inputs and outputs with
-// locations and HLSL semantics. Plain data: the compiler fills it (SPIRV-Cross),
-// the manifest carries it, and the runtime builds pipeline layouts and fills
-// uniforms from it, never from hand-kept structs.
+// What a stage's SPIR-V exposes, read with SPIRV-Cross: uniform buffers with
+// every member's offset and size, textures with set and binding, stage inputs
+// and outputs with locations and HLSL semantics. The runtime builds pipeline
+// layouts and fills uniforms from this, never from hand-kept structs.
 
 #include <cstdint>
 #include <optional>
