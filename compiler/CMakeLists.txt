@@ -8,19 +8,16 @@ find_package(spirv_cross_msl CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
 add_library(prism_compiler
-  src/shaderlab/ast.cpp
   src/shaderlab/lexer.cpp
   src/shaderlab/parser.cpp
   src/shaderlab/pragma_scanner.cpp
   src/shader_variants.cpp
-  src/shaderlab_json.cpp
   src/depfile.cpp
   src/source_files.cpp
   src/program_pragmas.cpp
   src/glslang_frontend.cpp
   src/spirv_tools.cpp
   src/reflection.cpp
-  src/manifest.cpp
   src/compile_cache.cpp
   src/compile_pipeline.cpp
   src/variant_collection.cpp

@@ -8,7 +8,6 @@ add_library(prism_runtime
   src/vulkan_context.cpp
   src/gpu_resources.cpp
   src/render_target.cpp
-  src/manifest_reader.cpp
   src/shader_library.cpp
   src/frame_plan.cpp
   src/uniform_writer.cpp

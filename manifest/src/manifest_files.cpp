@@ -8,6 +8,4 @@ std::string manifestFileName(const std::string& shaderPath) {
   return std::filesystem::path(shaderPath).stem().string() + ".manifest.json";
 }
 
-std::string blobFileName(const std::string& hash) { return "blobs/" + hash + ".spv"; }
-
 }  // namespace prism

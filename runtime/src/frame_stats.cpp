@@ -11,13 +11,14 @@ void describeFrame(const scene::Scene& scene, const FramePlan& plan, FrameStats&
   stats.lights = plan.lights;
   stats.fallbacks = plan.fallbacks;
   for (const PlannedDraw& draw : plan.draws) {
-    const LoadedVariant& variant = draw.pass->variants[draw.variant];
-    ++stats.drawsPerLightMode[draw.pass->lightMode];
+    const manifest::Variant& variant = draw.pass->variants[draw.variant];
+    const std::string lightMode = draw.pass->lightMode.value_or("");
+    ++stats.drawsPerLightMode[lightMode];
     auto use = std::find_if(stats.variantsUsed.begin(), stats.variantsUsed.end(), [&](const VariantUse& u) {
       return u.shader == draw.loaded->name && u.pass == draw.pass->index && u.keywords == variant.keywords;
     });
     if (use == stats.variantsUsed.end()) {
-      stats.variantsUsed.push_back({draw.loaded->name, draw.pass->index, draw.pass->lightMode, variant.keywords, 0});
+      stats.variantsUsed.push_back({draw.loaded->name, draw.pass->index, lightMode, variant.keywords, 0});
       use = stats.variantsUsed.end() - 1;
     }
     ++use->draws;
@@ -25,10 +26,12 @@ void describeFrame(const scene::Scene& scene, const FramePlan& plan, FrameStats&
     for (size_t o : draw.objects) info.objects.push_back(scene.objects[o].name);
     info.shader = draw.loaded->name;
     info.pass = draw.pass->index;
-    info.lightMode = draw.pass->lightMode;
+    info.lightMode = lightMode;
     info.keywords = variant.keywords;
     info.exactVariant = draw.exactVariant;
-    info.blend = draw.state.blend.enabled ? draw.state.blend.src + " " + draw.state.blend.dst : "Off";
+    info.blend = draw.state.blend.enabled ? std::string(manifest::enumName(draw.state.blend.src)) + " " +
+                                                manifest::enumName(draw.state.blend.dst)
+                                          : "Off";
     info.zWrite = draw.state.zWrite;
     if (draw.light) info.light = scene.lights[draw.light->light].name;
     draws.push_back(std::move(info));

@@ -25,7 +25,7 @@ PipelineCache::PipelineCache(vk::Context& context) : context_(context) {
   driverCache_ = {context.device(), cache};
 }
 
-ProgramPipelines& PipelineCache::program(const LoadedShader& shader, const LoadedVariant& variant) {
+ProgramPipelines& PipelineCache::program(const LoadedShader& shader, const manifest::Variant& variant) {
   const std::string key = variant.vertexBlob + variant.fragmentBlob;
   if (auto it = programs_.find(key); it != programs_.end()) return it->second;
   ProgramPipelines& p = programs_[key];
@@ -51,7 +51,7 @@ VkPipeline PipelineCache::pipeline(ProgramPipelines& program, const PipelineStat
                                    const vk::RenderTarget& target) {
   const VkViewport viewport = target.viewport();
   const VkRect2D scissor = target.scissor();
-  const std::string key = pipelineKey(s, mirrored, {static_cast<int>(target.format()), scissor.extent.width, scissor.extent.height});
+  const PipelineKey key(s, mirrored, {static_cast<int>(target.format()), scissor.extent.width, scissor.extent.height});
   if (auto it = program.pipelines.find(key); it != program.pipelines.end()) return it->second.handle();
 
   const StageReflection& vertex = *program.reflection[0];
@@ -119,7 +119,7 @@ VkPipeline PipelineCache::pipeline(ProgramPipelines& program, const PipelineStat
   info.renderPass = target.renderPass();
   VkPipeline pipeline;
   VK_CHECK(vkCreateGraphicsPipelines(context_.device(), driverCache_.handle(), 1, &info, nullptr, &pipeline));
-  program.pipelines[key] = vk::Pipeline(context_.device(), pipeline);
+  program.pipelines.emplace(key, vk::Pipeline(context_.device(), pipeline));
   return pipeline;
 }
 

@@ -7,8 +7,10 @@
 #include <array>
 #include <map>
 #include <string>
+#include <unordered_map>
 
 #include "descriptors.h"
+#include "pipeline_key.h"
 #include "prism/runtime/frame_plan.h"
 #include "prism/runtime/gpu_resources.h"
 #include "prism/runtime/render_target.h"
@@ -21,7 +23,7 @@ struct ProgramPipelines {
   std::array<vk::DescriptorSetLayout, kStageSets> sets;
   vk::PipelineLayout layout;
   std::array<const StageReflection*, kStageSets> reflection{};
-  std::map<std::string, vk::Pipeline> pipelines;  // by pipeline key
+  std::unordered_map<PipelineKey, vk::Pipeline, PipelineKey::Hash> pipelines;
 
   std::array<VkDescriptorSetLayout, kStageSets> setLayouts() const { return {sets[0].handle(), sets[1].handle()}; }
 };
@@ -32,7 +34,7 @@ class PipelineCache {
 
   // The program of this variant, made on first use. The shader holding the
   // blobs must outlive the cache.
-  ProgramPipelines& program(const LoadedShader& shader, const LoadedVariant& variant);
+  ProgramPipelines& program(const LoadedShader& shader, const manifest::Variant& variant);
   // The pipeline for `state` into `target`; throws vk::Error.
   VkPipeline pipeline(ProgramPipelines& program, const PipelineState& state, bool mirrored,
                       const vk::RenderTarget& target);

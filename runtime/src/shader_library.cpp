@@ -4,20 +4,39 @@
 #include <filesystem>
 #include <functional>
 
-#include "manifest_reader.h"
 #include "prism/io/read_file.h"
 #include "prism/manifest/content_hash.h"
 #include "prism/manifest/manifest_files.h"
+#include "prism/manifest/manifest_reader.h"
 #include "prism/runtime/shader_provider.h"
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 
 namespace prism::runtime {
 
-const LoadedPass* LoadedShader::passWithLightMode(const std::string& lightMode) const {
-  for (const LoadedPass& pass : passes)
-    if (pass.lightMode == lightMode && pass.hasProgram) return &pass;
+std::optional<LoadedShader> loadManifestModel(manifest::Manifest&& manifest, const std::string& where,
+                                              const BlobSource& blobs, DiagnosticList& diagnostics) {
+  LoadedShader shader;
+  shader.name = std::move(manifest.shader);
+  shader.source = std::move(manifest.source);
+  shader.colorSpace = manifest.options.colorSpace;
+  shader.halfPrecision = manifest.options.halfPrecision;
+  shader.properties = std::move(manifest.properties);
+  shader.passes = std::move(manifest.passes);
+  for (auto& [hash, blob] : manifest.blobs) {
+    auto spirv = blobs(hash);
+    if (!spirv) {
+      diagnostics.error({where, 0, 0}, "cannot load manifest: blob " + hash + " is missing or does not match its hash");
+      return std::nullopt;
+    }
+    shader.blobs[hash] = {std::move(*spirv), std::move(blob.reflection)};
+  }
+  return shader;
+}
+
+const manifest::Pass* LoadedShader::passWithLightMode(const std::string& lightMode) const {
+  for (const manifest::Pass& pass : passes)
+    if (pass.lightMode.value_or("") == lightMode && pass.hasProgram()) return &pass;
   return nullptr;
 }
 
@@ -27,20 +46,15 @@ std::optional<LoadedShader> loadManifest(const std::string& manifestPath, Diagno
   const fs::path folder = fs::path(manifestPath).parent_path();
   const BlobLookup besideIt = [&](const std::string& hash) {
     DiagnosticList unread;  // a missing blob is reported by the loader, with its hash
-    return readSourceFile((folder / blobFileName(hash)).string(), unread);
+    return readSourceFile((folder / manifest::blobFileName(hash)).string(), unread);
   };
   return loadManifestText(*text, manifestPath, besideIt, diagnostics);
 }
 
 std::optional<LoadedShader> loadManifestText(std::string_view manifestJson, const std::string& where,
                                              const BlobLookup& blobs, DiagnosticList& diagnostics) {
-  json manifest;
-  try {
-    manifest = json::parse(manifestJson.begin(), manifestJson.end());
-  } catch (const std::exception& e) {
-    diagnostics.error({where, 0, 0}, std::string("invalid manifest JSON: ") + e.what());
-    return std::nullopt;
-  }
+  auto parsed = manifest::parseManifest(manifestJson, where, diagnostics);
+  if (!parsed) return std::nullopt;
   const BlobSource checked = [&](const std::string& hash) -> std::optional<std::vector<uint32_t>> {
     auto bytes = blobs(hash);
     if (!bytes || bytes->size() % 4 != 0 || sha256Hex(*bytes) != hash) return std::nullopt;  // trusted only by hash
@@ -48,7 +62,7 @@ std::optional<LoadedShader> loadManifestText(std::string_view manifestJson, cons
     std::memcpy(words.data(), bytes->data(), bytes->size());
     return words;
   };
-  return readManifestJson(manifest, where, checked, diagnostics);
+  return loadManifestModel(std::move(*parsed), where, checked, diagnostics);
 }
 
 std::optional<LoadedShader> loadEmbeddedShader(const EmbeddedShader& shader, DiagnosticList& diagnostics) {

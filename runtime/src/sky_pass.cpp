@@ -21,12 +21,12 @@ std::optional<LoadedShader> loadSkyShader(DiagnosticList& diagnostics) {
 SkyPass::SkyPass(vk::Context& context, const LoadedShader& sky, PipelineCache& pipelines,
                  const vk::RenderTarget& target, const scene::Scene& scene, const FramePlan& plan,
                  VkDescriptorPool pool) {
-  const LoadedPass& pass = sky.passes.at(0);
+  const manifest::Pass& pass = sky.passes.at(0);
   program_ = &pipelines.program(sky, pass.variants.at(0));
   PlannedDraw background;
   background.state.zWrite = false;
-  background.state.zTest = "Always";
-  background.state.cull = "Off";
+  background.state.zTest = manifest::CompareFunction::Always;
+  background.state.cull = manifest::CullMode::Off;
   pipeline_ = pipelines.pipeline(*program_, background.state, false, target);
 
   // Uniforms: only the fragment stage reads any.

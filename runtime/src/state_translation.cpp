@@ -1,67 +1,71 @@
 #include "state_translation.h"
 
-#include <strings.h>
-
-#include <cctype>
-#include <map>
-
 namespace prism::runtime {
 
-VkBlendFactor blendFactor(const std::string& f) {
-  static const std::map<std::string, VkBlendFactor> table = {
-      {"One", VK_BLEND_FACTOR_ONE},
-      {"Zero", VK_BLEND_FACTOR_ZERO},
-      {"SrcColor", VK_BLEND_FACTOR_SRC_COLOR},
-      {"SrcAlpha", VK_BLEND_FACTOR_SRC_ALPHA},
-      {"DstColor", VK_BLEND_FACTOR_DST_COLOR},
-      {"DstAlpha", VK_BLEND_FACTOR_DST_ALPHA},
-      {"OneMinusSrcColor", VK_BLEND_FACTOR_ONE_MINUS_SRC_COLOR},
-      {"OneMinusSrcAlpha", VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA},
-      {"OneMinusDstColor", VK_BLEND_FACTOR_ONE_MINUS_DST_COLOR},
-      {"OneMinusDstAlpha", VK_BLEND_FACTOR_ONE_MINUS_DST_ALPHA},
-      {"SrcAlphaSaturate", VK_BLEND_FACTOR_SRC_ALPHA_SATURATE}};
-  for (const auto& [name, factor] : table)
-    if (strcasecmp(name.c_str(), f.c_str()) == 0) return factor;
-  return VK_BLEND_FACTOR_ONE;
-}
-
-VkBlendOp blendOp(const std::string& op) {
-  if (strcasecmp(op.c_str(), "Sub") == 0) return VK_BLEND_OP_SUBTRACT;
-  if (strcasecmp(op.c_str(), "RevSub") == 0) return VK_BLEND_OP_REVERSE_SUBTRACT;
-  if (strcasecmp(op.c_str(), "Min") == 0) return VK_BLEND_OP_MIN;
-  if (strcasecmp(op.c_str(), "Max") == 0) return VK_BLEND_OP_MAX;
-  return VK_BLEND_OP_ADD;
-}
-
-VkCompareOp compareOp(const std::string& f) {
-  static const std::map<std::string, VkCompareOp> table = {
-      {"Less", VK_COMPARE_OP_LESS},       {"Greater", VK_COMPARE_OP_GREATER},
-      {"LEqual", VK_COMPARE_OP_LESS_OR_EQUAL}, {"GEqual", VK_COMPARE_OP_GREATER_OR_EQUAL},
-      {"Equal", VK_COMPARE_OP_EQUAL},     {"NotEqual", VK_COMPARE_OP_NOT_EQUAL},
-      {"Always", VK_COMPARE_OP_ALWAYS},   {"Never", VK_COMPARE_OP_NEVER},
-      {"Off", VK_COMPARE_OP_ALWAYS}};
-  for (const auto& [name, op] : table)
-    if (strcasecmp(name.c_str(), f.c_str()) == 0) return op;
-  return VK_COMPARE_OP_LESS_OR_EQUAL;
-}
-
-VkCullModeFlags cullMode(const std::string& c) {
-  if (strcasecmp(c.c_str(), "Off") == 0) return VK_CULL_MODE_NONE;
-  if (strcasecmp(c.c_str(), "Front") == 0) return VK_CULL_MODE_FRONT_BIT;
-  return VK_CULL_MODE_BACK_BIT;
-}
-
-VkColorComponentFlags colorMask(const std::string& mask) {
-  VkColorComponentFlags flags = 0;
-  for (char c : mask) {
-    switch (std::toupper(static_cast<unsigned char>(c))) {
-      case 'R': flags |= VK_COLOR_COMPONENT_R_BIT; break;
-      case 'G': flags |= VK_COLOR_COMPONENT_G_BIT; break;
-      case 'B': flags |= VK_COLOR_COMPONENT_B_BIT; break;
-      case 'A': flags |= VK_COLOR_COMPONENT_A_BIT; break;
-      default: break;
-    }
+VkBlendFactor blendFactor(manifest::BlendFactor factor) {
+  using F = manifest::BlendFactor;
+  switch (factor) {
+    case F::Zero: return VK_BLEND_FACTOR_ZERO;
+    case F::One: return VK_BLEND_FACTOR_ONE;
+    case F::DstColor: return VK_BLEND_FACTOR_DST_COLOR;
+    case F::SrcColor: return VK_BLEND_FACTOR_SRC_COLOR;
+    case F::OneMinusDstColor: return VK_BLEND_FACTOR_ONE_MINUS_DST_COLOR;
+    case F::SrcAlpha: return VK_BLEND_FACTOR_SRC_ALPHA;
+    case F::OneMinusSrcColor: return VK_BLEND_FACTOR_ONE_MINUS_SRC_COLOR;
+    case F::DstAlpha: return VK_BLEND_FACTOR_DST_ALPHA;
+    case F::OneMinusDstAlpha: return VK_BLEND_FACTOR_ONE_MINUS_DST_ALPHA;
+    case F::SrcAlphaSaturate: return VK_BLEND_FACTOR_SRC_ALPHA_SATURATE;
+    case F::OneMinusSrcAlpha: return VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
   }
+  return VK_BLEND_FACTOR_ONE;  // not reached: every value is handled above
+}
+
+VkBlendOp blendOp(manifest::BlendOp op) {
+  using O = manifest::BlendOp;
+  switch (op) {
+    case O::Add: return VK_BLEND_OP_ADD;
+    case O::Sub: return VK_BLEND_OP_SUBTRACT;
+    case O::RevSub: return VK_BLEND_OP_REVERSE_SUBTRACT;
+    case O::Min: return VK_BLEND_OP_MIN;
+    case O::Max: return VK_BLEND_OP_MAX;
+    default:
+      // Logical and advanced operations need device features this renderer
+      // does not enable (logicOp, VK_EXT_blend_operation_advanced): they add.
+      return VK_BLEND_OP_ADD;
+  }
+}
+
+VkCompareOp compareOp(manifest::CompareFunction function) {
+  using C = manifest::CompareFunction;
+  switch (function) {
+    case C::Disabled: return VK_COMPARE_OP_ALWAYS;  // ZTest Off
+    case C::Never: return VK_COMPARE_OP_NEVER;
+    case C::Less: return VK_COMPARE_OP_LESS;
+    case C::Equal: return VK_COMPARE_OP_EQUAL;
+    case C::LEqual: return VK_COMPARE_OP_LESS_OR_EQUAL;
+    case C::Greater: return VK_COMPARE_OP_GREATER;
+    case C::NotEqual: return VK_COMPARE_OP_NOT_EQUAL;
+    case C::GEqual: return VK_COMPARE_OP_GREATER_OR_EQUAL;
+    case C::Always: return VK_COMPARE_OP_ALWAYS;
+  }
+  return VK_COMPARE_OP_LESS_OR_EQUAL;  // not reached
+}
+
+VkCullModeFlags cullMode(manifest::CullMode cull) {
+  switch (cull) {
+    case manifest::CullMode::Off: return VK_CULL_MODE_NONE;
+    case manifest::CullMode::Front: return VK_CULL_MODE_FRONT_BIT;
+    case manifest::CullMode::Back: return VK_CULL_MODE_BACK_BIT;
+  }
+  return VK_CULL_MODE_BACK_BIT;  // not reached
+}
+
+VkColorComponentFlags colorMask(manifest::ColorMask mask) {
+  VkColorComponentFlags flags = 0;
+  if (mask.bits & manifest::ColorMask::kRed) flags |= VK_COLOR_COMPONENT_R_BIT;
+  if (mask.bits & manifest::ColorMask::kGreen) flags |= VK_COLOR_COMPONENT_G_BIT;
+  if (mask.bits & manifest::ColorMask::kBlue) flags |= VK_COLOR_COMPONENT_B_BIT;
+  if (mask.bits & manifest::ColorMask::kAlpha) flags |= VK_COLOR_COMPONENT_A_BIT;
   return flags;
 }
 

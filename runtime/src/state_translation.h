@@ -1,18 +1,17 @@
 #pragma once
-// ShaderLab render state (as the frame plan resolves it) in Vulkan's terms.
-// Today the state is spelled as in ShaderLab and compared case-insensitively;
-// typed render-state enums will make these switches.
+// Typed render state (prism/manifest/render_state.h) in Vulkan's terms: one
+// switch per enum, every value handled.
 
 #include <vulkan/vulkan.h>
 
-#include <string>
+#include "prism/manifest/render_state.h"
 
 namespace prism::runtime {
 
-VkBlendFactor blendFactor(const std::string& factor);  // unknown: One
-VkBlendOp blendOp(const std::string& op);               // unknown: Add
-VkCompareOp compareOp(const std::string& function);     // ZTest; Off is Always; unknown: LEqual
-VkCullModeFlags cullMode(const std::string& cull);      // unknown: Back
-VkColorComponentFlags colorMask(const std::string& mask);
+VkBlendFactor blendFactor(manifest::BlendFactor factor);
+VkBlendOp blendOp(manifest::BlendOp op);  // logical and advanced operations add (features not enabled)
+VkCompareOp compareOp(manifest::CompareFunction function);  // ZTest Off is Always
+VkCullModeFlags cullMode(manifest::CullMode cull);
+VkColorComponentFlags colorMask(manifest::ColorMask mask);
 
 }  // namespace prism::runtime

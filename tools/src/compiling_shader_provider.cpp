@@ -1,21 +1,20 @@
 #include "prism/tools/compiling_shader_provider.h"
 
-#include "prism/compiler/manifest.h"
-
 namespace prism::tools {
 namespace {
 
-// The in-process manifest goes through the same JSON reader as one from disk,
-// so a shader compiled on the fly cannot differ from a precompiled one.
-std::optional<runtime::LoadedShader> load(const Manifest& manifest,
+// The compiler's model goes to the runtime as it is, the same model a
+// manifest on disk is read into, so a shader compiled on the fly cannot
+// differ from a precompiled one.
+std::optional<runtime::LoadedShader> load(manifest::Manifest&& manifest,
                                           const std::map<std::string, std::vector<uint32_t>>& blobs,
                                           const std::string& shaderPath, DiagnosticList& diagnostics) {
-  const runtime::BlobLookup inMemory = [&](const std::string& hash) -> std::optional<std::string> {
+  const runtime::BlobSource inMemory = [&](const std::string& hash) -> std::optional<std::vector<uint32_t>> {
     auto it = blobs.find(hash);
     if (it == blobs.end()) return std::nullopt;
-    return std::string(reinterpret_cast<const char*>(it->second.data()), it->second.size() * sizeof(uint32_t));
+    return it->second;
   };
-  return runtime::loadManifestText(manifestJson(manifest).dump(), shaderPath, inMemory, diagnostics);
+  return runtime::loadManifestModel(std::move(manifest), shaderPath, inMemory, diagnostics);
 }
 
 }  // namespace
@@ -28,14 +27,14 @@ std::optional<runtime::LoadedShader> CompilingShaderProvider::compiledShader(con
   options.noteDescriptorLayouts = false;  // a note for readers of `prism compile`, not for a renderer
   auto compiled = compileShader(shaderPath, options, diagnostics);
   if (!compiled) return std::nullopt;
-  return load(compiled->manifest, compiled->blobs, shaderPath, diagnostics);
+  return load(std::move(compiled->manifest), compiled->blobs, shaderPath, diagnostics);
 }
 
 std::optional<runtime::LoadedShader> CompilingShaderProvider::keywordModel(const std::string& shaderPath,
                                                                            DiagnosticList& diagnostics) {
   auto expanded = expandShaderFile(shaderPath, options_, diagnostics);
   if (!expanded) return std::nullopt;
-  return load(expanded->manifest, {}, shaderPath, diagnostics);
+  return load(std::move(expanded->manifest), {}, shaderPath, diagnostics);
 }
 
 }  // namespace prism::tools

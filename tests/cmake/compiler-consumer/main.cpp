@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   for (const prism::Diagnostic& d : diagnostics) std::cerr << prism::formatDiagnostic(d) << '\n';
   if (!shader || diagnostics.hasErrors()) return 1;
   std::cout << shader->name;
-  for (const prism::runtime::LoadedPass& pass : shader->passes) std::cout << ' ' << pass.variants.size();
+  for (const prism::manifest::Pass& pass : shader->passes) std::cout << ' ' << pass.variants.size();
   std::cout << '\n';
   return 0;
 }

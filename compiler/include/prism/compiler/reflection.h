@@ -1,6 +1,5 @@
 #pragma once
-// Reflection (prism/manifest/reflection.h) read from SPIR-V with SPIRV-Cross,
-// and the check that a vertex stage feeds its fragment stage.
+// Reflection of SPIR-V with SPIRV-Cross into the manifest's StageReflection.
 
 #include <cstdint>
 #include <optional>
@@ -10,6 +9,7 @@
 #include "prism/compiler/glslang_frontend.h"
 #include "prism/manifest/reflection.h"
 #include "prism/diagnostics/diagnostic.h"
+#include "prism/manifest/reflection.h"
 
 namespace prism {
 

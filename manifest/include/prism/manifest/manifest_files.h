@@ -1,6 +1,6 @@
 #pragma once
-// Where `prism compile` puts a shader's outputs: NAME.manifest.json in the
-// output folder, each blob at blobs/HASH.spv beside it.
+// Where `prism compile` puts a shader's manifest: NAME.manifest.json in the
+// output folder (its blobs go beside it, manifest::blobFileName).
 
 #include <string>
 
@@ -8,8 +8,5 @@ namespace prism {
 
 // "x/My Shader.shader" -> "My Shader.manifest.json"
 std::string manifestFileName(const std::string& shaderPath);
-
-// "blobs/<hash>.spv", relative to the manifest's folder
-std::string blobFileName(const std::string& hash);
 
 }  // namespace prism

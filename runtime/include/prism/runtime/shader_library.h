@@ -2,8 +2,8 @@
 // Shaders as the runtime sees them: a manifest's passes, their keyword space
 // for variant selection, and the SPIR-V and reflection of every blob. Loaded
 // from a manifest folder, from memory (embedded in the program), or from a
-// ShaderProvider that tools pass in (shader_provider.h); all go through the
-// manifest's JSON (manifest_reader.h), so the paths cannot drift apart.
+// ShaderProvider that tools pass in (shader_provider.h); all become the one
+// typed manifest model (prism/manifest), so the paths cannot drift apart.
 
 #include <cstdint>
 #include <functional>
@@ -14,30 +14,14 @@
 #include <string_view>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "prism/diagnostics/diagnostic.h"
-#include "prism/manifest/reflection.h"
+#include "prism/manifest/manifest.h"
 #include "prism/runtime/embedded_shaders.h"
 #include "prism/scene/scene.h"
 #include "prism/variants/expansion.h"
 #include "prism/variants/selection.h"
 
 namespace prism::runtime {
-
-struct LoadedVariant {
-  std::vector<std::string> keywords;
-  std::string vertexBlob, fragmentBlob;
-};
-
-struct LoadedPass {
-  size_t index = 0;
-  std::string name, lightMode;
-  bool hasProgram = false;  // false for fixed-function, UsePass and GrabPass passes
-  nlohmann::json renderState;  // as in the manifest; property references resolved per material
-  variants::VariantSet keywordSpace;  // variants in manifest order, for selectVariant
-  std::vector<LoadedVariant> variants;
-};
 
 struct LoadedBlob {
   std::vector<uint32_t> spirv;
@@ -49,12 +33,14 @@ struct LoadedShader {
   std::string source;      // the .shader file
   std::string colorSpace;  // what the variants were compiled for
   bool halfPrecision = false;  // compiled with 16-bit half: needs shaderFloat16
-  nlohmann::json properties;
-  std::vector<LoadedPass> passes;
+  std::vector<manifest::ShaderProperty> properties;
+  // Render state with property references resolved per material; keyword
+  // spaces with variants in manifest order, for selectVariant.
+  std::vector<manifest::Pass> passes;
   std::map<std::string, LoadedBlob> blobs;
 
   // The pass with this LightMode in the first SubShader that has one.
-  const LoadedPass* passWithLightMode(const std::string& lightMode) const;
+  const manifest::Pass* passWithLightMode(const std::string& lightMode) const;
 };
 
 // A manifest written by `prism compile`; blobs are read from beside it.
@@ -67,6 +53,14 @@ using BlobLookup = std::function<std::optional<std::string>(const std::string& h
 // hash. `where` names the manifest in diagnostics.
 std::optional<LoadedShader> loadManifestText(std::string_view manifestJson, const std::string& where,
                                              const BlobLookup& blobs, DiagnosticList& diagnostics);
+
+// A blob's SPIR-V by hash, already checked against the hash; nullopt when missing.
+using BlobSource = std::function<std::optional<std::vector<uint32_t>>(const std::string& hash)>;
+
+// A manifest model (read, or built in process by a provider) with its blobs
+// from `blobs`; a blob it cannot give is an error at `where`.
+std::optional<LoadedShader> loadManifestModel(manifest::Manifest&& manifest, const std::string& where,
+                                              const BlobSource& blobs, DiagnosticList& diagnostics);
 
 // A shader embedded by `prism embed`.
 std::optional<LoadedShader> loadEmbeddedShader(const EmbeddedShader& shader, DiagnosticList& diagnostics);
