@@ -7,6 +7,8 @@ add_library(prism_runtime
   src/gpu_resources.cpp
   src/render_target.cpp
   src/shader_library.cpp
+  src/material_resolution.cpp
+  src/unity_light_uniforms.cpp
   src/frame_plan.cpp
   src/uniform_writer.cpp
   src/renderer.cpp

@@ -17,40 +17,15 @@
 #include <vector>
 
 #include "prism/diagnostics/diagnostic.h"
-#include "prism/manifest/render_state.h"
 #include "prism/scene/light_assignment.h"
 #include "prism/scene/math.h"
 #include "prism/scene/mesh.h"
 #include "prism/scene/scene.h"
+#include "prism/runtime/material_resolution.h"
 #include "prism/runtime/shader_library.h"
+#include "prism/runtime/texture_source.h"
 
 namespace prism::runtime {
-
-// A texture a draw binds, described so the renderer (or a CPU reference)
-// can make it.
-struct TextureSource {
-  enum class Kind { File, Default, Falloff, DefaultSpotCookie, LightCookie2D, LightCookieCube };
-  Kind kind = Kind::Default;
-  std::string name;  // file path, default name ("white", ...), or the light's cookie path
-  size_t light = 0;  // for light cookies: index into Scene::lights
-  bool repeat = true;
-};
-
-struct BlendFactors {
-  bool enabled = false;
-  manifest::BlendFactor src = manifest::BlendFactor::One, dst = manifest::BlendFactor::Zero;
-  manifest::BlendFactor srcAlpha = manifest::BlendFactor::One, dstAlpha = manifest::BlendFactor::Zero;
-  manifest::BlendOp op = manifest::BlendOp::Add, opAlpha = manifest::BlendOp::Add;
-};
-
-// Render state with property references resolved from the material.
-struct PipelineState {
-  BlendFactors blend;
-  bool zWrite = true;
-  manifest::CompareFunction zTest = manifest::CompareFunction::LEqual;
-  manifest::CullMode cull = manifest::CullMode::Back;
-  manifest::ColorMask colorMask;
-};
 
 struct PlannedDraw {
   std::vector<size_t> objects;  // more than one when dynamically batched
