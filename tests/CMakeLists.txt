@@ -25,6 +25,7 @@ add_executable(prism_unit_tests
   unit/parser_test.cpp
   unit/manifest_test.cpp
   unit/manifest_cli_test.cpp
+  unit/material_resolution_test.cpp
   unit/cli_test.cpp
   unit/content_hash_test.cpp
   unit/compile_test.cpp
