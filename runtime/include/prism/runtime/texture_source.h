@@ -7,8 +7,6 @@
 
 namespace prism::runtime {
 
-// A texture a draw binds, described so the renderer (or a CPU reference)
-// can make it.
 struct TextureSource {
   enum class Kind { File, Default, Falloff, DefaultSpotCookie, LightCookie2D, LightCookieCube };
   Kind kind = Kind::Default;
