@@ -103,3 +103,7 @@ add_executable(prism_stability_tests stability/stability_test.cpp)
 target_link_libraries(prism_stability_tests PRIVATE prism_compiler prism_runtime prism_reference prism_test_support GTest::gtest_main prism_warnings)
 gtest_discover_tests(prism_stability_tests TEST_PREFIX "stability." DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS stability)
+
+# The module graph of docs/ARCHITECTURE.md, checked on every #include.
+add_test(NAME architecture.module_graph
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/architecture/module_graph_test.sh ${PROJECT_SOURCE_DIR})
