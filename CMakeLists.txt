@@ -37,15 +37,17 @@ add_subdirectory(io)
 add_subdirectory(variants)
 add_subdirectory(manifest)
 add_subdirectory(compiler)
+# prism_add_shaders() in this tree too: with the prism built here, and for the
+# runtime's own shaders with prism_bootstrap (runtime/CMakeLists.txt).
+include(cmake/PrismShaders.cmake)
 add_subdirectory(scene)
 add_subdirectory(runtime)
+add_subdirectory(tools)
 add_subdirectory(reference)
 add_subdirectory(validation)
 add_subdirectory(cli)
 add_subdirectory(bench)
 
-# prism_add_shaders() in this tree too, with the prism built here.
-include(cmake/PrismShaders.cmake)
 include(cmake/PrismInstall.cmake)
 
 if(PRISM_BUILD_TESTS)

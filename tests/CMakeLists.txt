@@ -25,6 +25,7 @@ add_executable(prism_unit_tests
   unit/parser_test.cpp
   unit/manifest_test.cpp
   unit/manifest_cli_test.cpp
+  unit/material_resolution_test.cpp
   unit/cli_test.cpp
   unit/cli_preamble_test.cpp
   unit/content_hash_test.cpp
@@ -33,6 +34,7 @@ add_executable(prism_unit_tests
   unit/depfile_test.cpp
   unit/embed_test.cpp
   unit/embedded_build_test.cpp
+  unit/renderer_test.cpp
   unit/mesh_test.cpp
   unit/malformed_input_test.cpp
   unit/io_test.cpp
@@ -72,6 +74,16 @@ add_test(NAME cmake.consumer
           ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/examples/cmake-consumer $<TARGET_FILE:prism_compare_golden>)
 set_tests_properties(cmake.consumer PROPERTIES LABELS cmake TIMEOUT 600)
 
+# A program that links only the runtime carries no shader compiler (the
+# consumer above is checked the same way, installed); the check must see one
+# where there is one (prism_bootstrap links the compiler).
+add_test(NAME link.runtime_only_has_no_compiler
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake/no_compiler_symbols.sh $<TARGET_FILE:prism_render_bench>)
+add_test(NAME link.compiler_symbols_are_found
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake/no_compiler_symbols.sh $<TARGET_FILE:prism_bootstrap>)
+set_tests_properties(link.runtime_only_has_no_compiler link.compiler_symbols_are_found PROPERTIES LABELS link)
+set_tests_properties(link.compiler_symbols_are_found PROPERTIES WILL_FAIL TRUE)
+
 if(PRISM_FUZZ)
   add_executable(prism_parser_fuzzer fuzz/parser_fuzzer.cpp)
   target_link_libraries(prism_parser_fuzzer PRIVATE prism_compiler)
@@ -90,6 +102,10 @@ gtest_discover_tests(prism_validation_tests TEST_PREFIX "validation." DISCOVERY_
 # Numerical stability at the extremes: the tutorial shader over a sweep of
 # distances, intensities, ranges, spot angles and degenerate geometry.
 add_executable(prism_stability_tests stability/stability_test.cpp)
-target_link_libraries(prism_stability_tests PRIVATE prism_runtime prism_reference prism_test_support GTest::gtest_main prism_warnings)
+target_link_libraries(prism_stability_tests PRIVATE prism_compiler prism_runtime prism_reference prism_test_support GTest::gtest_main prism_warnings)
 gtest_discover_tests(prism_stability_tests TEST_PREFIX "stability." DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS stability)
+
+# The module graph of docs/ARCHITECTURE.md, checked on every #include.
+add_test(NAME architecture.module_graph
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/architecture/module_graph_test.sh ${PROJECT_SOURCE_DIR})

@@ -4,9 +4,10 @@
 #include <iostream>
 
 #include "../command_preamble.h"
+#include "../shaderlib_location.h"
 #include "commands.h"
 #include "prism/io/atomic_file.h"
-#include "prism/runtime/variant_collector.h"
+#include "prism/tools/variant_collector.h"
 
 namespace prism::cli {
 namespace {
@@ -58,13 +59,13 @@ int runCollectCommand(const std::vector<std::string>& args) {
     options.expansion.maxVariants = *n;
   }
   options.includes.includeDirs = parsed.values("I");
-  options.includes.shaderlibDir = IncludeResolver::defaultShaderlibDir();
+  options.includes.shaderlibDir = bundledShaderlibDir();
   DiagnosticList diagnostics;
   std::vector<scene::Scene> scenes;
   for (const std::string& path : parsed.positional)
     if (auto scene = scene::loadScene(path, diagnostics)) scenes.push_back(std::move(*scene));
   std::optional<VariantCollection> collection;
-  if (!diagnostics.hasErrors()) collection = runtime::collectSceneVariants(scenes, options, diagnostics);
+  if (!diagnostics.hasErrors()) collection = tools::collectSceneVariants(scenes, options, diagnostics);
   const std::string text = collection ? collectionJson(*collection).dump(2) + "\n" : "";
   if (collection && !diagnostics.hasErrors()) writeFileAtomically(output, text, {output, 0, 0}, diagnostics);
   command.report(diagnostics);

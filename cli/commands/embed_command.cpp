@@ -6,7 +6,7 @@
 #include "../command_preamble.h"
 #include "commands.h"
 #include "prism/io/atomic_file.h"
-#include "prism/runtime/embedded_source.h"
+#include "prism/tools/embedded_source.h"
 
 namespace prism::cli {
 namespace {
@@ -16,7 +16,7 @@ const char* const kUsage = R"(usage: prism embed [options] MANIFEST... -o OUT.cp
 Writes a C++ source holding each manifest written by prism compile and every
 blob it names as constant byte arrays, and a function NAME returning them as
 prism::runtime::EmbeddedShaders (prism/runtime/embedded_shaders.h). Pass the
-result to prism::runtime::RenderOptions::embeddedShaders, or load one with
+result to prism::runtime::RendererOptions::shaders.embedded, or load one with
 loadEmbeddedShader (prism/runtime/shader_library.h).
 
 options:
@@ -49,15 +49,15 @@ int runEmbedCommand(const std::vector<std::string>& args) {
   const std::string& output = *command.output;
   const auto function = parsed.value("function");
   if (!function) return command.usageError("no function name: give --function NAME");
-  if (!runtime::isQualifiedCppName(*function))
+  if (!tools::isQualifiedCppName(*function))
     return command.usageError("--function needs a C++ name such as my::shaders, got '" + *function + "'");
 
   DiagnosticList diagnostics;
-  std::vector<runtime::ShaderToEmbed> shaders;
+  std::vector<tools::ShaderToEmbed> shaders;
   for (const std::string& manifest : parsed.positional)
-    if (auto shader = runtime::readShaderToEmbed(manifest, diagnostics)) shaders.push_back(std::move(*shader));
+    if (auto shader = tools::readShaderToEmbed(manifest, diagnostics)) shaders.push_back(std::move(*shader));
   if (!diagnostics.hasErrors()) {
-    const runtime::EmbeddedSource generated = runtime::generateEmbeddedSource(shaders, *function);
+    const tools::EmbeddedSource generated = tools::generateEmbeddedSource(shaders, *function);
     const auto header = parsed.value("header");
     if (!header || writeFileAtomically(*header, generated.header, {*header, 0, 0}, diagnostics))
       writeFileAtomically(output, generated.source, {output, 0, 0}, diagnostics);

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "../command_preamble.h"
+#include "../shaderlib_location.h"
 #include "commands.h"
 #include "prism/io/atomic_file.h"
 #include "prism/validation/report_format.h"
@@ -99,7 +100,7 @@ int runValidateCommand(const std::vector<std::string>& args) {
     else if (*space != "both") return usage("--color-space is gamma, linear or both, got '" + *space + "'");
   }
   options.compile.includes.includeDirs = parsed.values("I");
-  options.compile.includes.shaderlibDir = IncludeResolver::defaultShaderlibDir();
+  options.compile.includes.shaderlibDir = bundledShaderlibDir();
   options.device.device = parsed.value("device").value_or("");
   const std::optional<std::string>& output = command.output;
 

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "prism/io/atomic_file.h"
-#include "prism/compiler/content_hash.h"
+#include "prism/manifest/content_hash.h"
 #include "prism/compiler/glslang_frontend.h"
 #include "prism/compiler/pipeline/compile_programs.h"
 

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "prism/io/atomic_file.h"
-#include "prism/compiler/content_hash.h"
+#include "prism/manifest/content_hash.h"
 #include "prism/manifest/manifest_reader.h"
 #include "prism/manifest/manifest_writer.h"
 

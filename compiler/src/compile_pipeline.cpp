@@ -46,10 +46,6 @@ std::set<std::string> buildInputs(const SourceFileCache& files, const CompileOpt
 
 }  // namespace
 
-std::string manifestFileName(const std::string& shaderPath) {
-  return fs::path(shaderPath).stem().string() + ".manifest.json";
-}
-
 std::optional<CompiledShader> compileShader(const std::string& path, const CompileOptions& options,
                                             DiagnosticList& diagnostics) {
   using namespace pipeline;

@@ -31,15 +31,6 @@ std::optional<std::string> IncludeResolver::resolve(const std::string& name, con
   return std::nullopt;
 }
 
-std::string IncludeResolver::defaultShaderlibDir() {
-  if (const char* fromEnvironment = std::getenv("PRISM_SHADERLIB")) return fromEnvironment;
-  // An installed prism finds it at PREFIX/share/prism/shaderlib, beside PREFIX/bin.
-  std::error_code ignored;
-  const fs::path installed = fs::read_symlink("/proc/self/exe", ignored).parent_path() / "../share/prism/shaderlib";
-  if (!ignored && fs::is_directory(installed, ignored)) return installed.lexically_normal().string();
-  return PRISM_SHADERLIB_DIR;
-}
-
 std::shared_ptr<const std::string> SourceFileCache::read(const std::string& path) {
   {
     std::lock_guard<std::mutex> lock(mutex_);

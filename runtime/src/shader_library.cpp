@@ -4,20 +4,18 @@
 #include <filesystem>
 #include <functional>
 
-#include "prism/compiler/content_hash.h"
-#include "prism/compiler/source_files.h"
+#include "prism/io/read_file.h"
+#include "prism/manifest/content_hash.h"
+#include "prism/manifest/manifest_files.h"
 #include "prism/manifest/manifest_reader.h"
+#include "prism/runtime/shader_provider.h"
 
 namespace fs = std::filesystem;
 
 namespace prism::runtime {
-namespace {
 
-using BlobSource = std::function<std::optional<std::vector<uint32_t>>(const std::string& hash)>;
-
-// The model's blobs with their SPIR-V from `blobs`; a blob it cannot give is an error.
-std::optional<LoadedShader> fromManifest(manifest::Manifest&& manifest, const std::string& where,
-                                         const BlobSource& blobs, DiagnosticList& diagnostics) {
+std::optional<LoadedShader> loadManifestModel(manifest::Manifest&& manifest, const std::string& where,
+                                              const BlobSource& blobs, DiagnosticList& diagnostics) {
   LoadedShader shader;
   shader.name = std::move(manifest.shader);
   shader.source = std::move(manifest.source);
@@ -35,8 +33,6 @@ std::optional<LoadedShader> fromManifest(manifest::Manifest&& manifest, const st
   }
   return shader;
 }
-
-}  // namespace
 
 const manifest::Pass* LoadedShader::passWithLightMode(const std::string& lightMode) const {
   for (const manifest::Pass& pass : passes)
@@ -66,7 +62,7 @@ std::optional<LoadedShader> loadManifestText(std::string_view manifestJson, cons
     std::memcpy(words.data(), bytes->data(), bytes->size());
     return words;
   };
-  return fromManifest(std::move(*parsed), where, checked, diagnostics);
+  return loadManifestModel(std::move(*parsed), where, checked, diagnostics);
 }
 
 std::optional<LoadedShader> loadEmbeddedShader(const EmbeddedShader& shader, DiagnosticList& diagnostics) {
@@ -80,38 +76,27 @@ std::optional<LoadedShader> loadEmbeddedShader(const EmbeddedShader& shader, Dia
                           linkedIn, diagnostics);
 }
 
-std::optional<LoadedShader> compileAndLoad(const std::string& shaderPath, const CompileOptions& options,
-                                           DiagnosticList& diagnostics) {
-  auto compiled = compileShader(shaderPath, options, diagnostics);
-  if (!compiled) return std::nullopt;
-  const BlobSource memory = [&](const std::string& hash) -> std::optional<std::vector<uint32_t>> {
-    auto it = compiled->blobs.find(hash);
-    if (it == compiled->blobs.end()) return std::nullopt;
-    return it->second;
-  };
-  return fromManifest(std::move(compiled->manifest), shaderPath, memory, diagnostics);
-}
-
-std::optional<LoadedShader> loadKeywordModel(const std::string& shaderPath, const CompileOptions& options,
-                                             DiagnosticList& diagnostics) {
-  auto expanded = expandShaderFile(shaderPath, options, diagnostics);
-  if (!expanded) return std::nullopt;
-  const BlobSource none = [](const std::string&) -> std::optional<std::vector<uint32_t>> { return std::nullopt; };
-  return fromManifest(std::move(expanded->manifest), shaderPath, none, diagnostics);
+std::optional<LoadedShader> ShaderCache::load(const std::string& shaderPath, DiagnosticList& diagnostics) {
+  const std::string manifestName = manifestFileName(shaderPath);
+  if (load_ == Load::KeywordModelOnly) {
+    if (sources_.provider) return sources_.provider->keywordModel(shaderPath, diagnostics);
+    diagnostics.error({shaderPath, 0, 0}, "no keyword model for shader '" + shaderPath +
+                                              "': reading one needs a shader provider that parses .shader files");
+    return std::nullopt;
+  }
+  if (const EmbeddedShader* embedded = sources_.embedded.find(manifestName))
+    return loadEmbeddedShader(*embedded, diagnostics);
+  if (sources_.manifestDirectory)
+    return loadManifest((fs::path(*sources_.manifestDirectory) / manifestName).string(), diagnostics);
+  if (sources_.provider) return sources_.provider->compiledShader(shaderPath, colorSpace_, diagnostics);
+  diagnostics.error({shaderPath, 0, 0}, "no compiled shader for '" + shaderPath + "': " + manifestName +
+                                            " is not embedded and no manifest folder is given");
+  return std::nullopt;
 }
 
 const LoadedShader* ShaderCache::get(const std::string& shaderPath, DiagnosticList& diagnostics) {
   if (auto it = shaders_.find(shaderPath); it != shaders_.end()) return it->second.get();
-  const std::string manifestName = manifestFileName(shaderPath);
-  std::optional<LoadedShader> loaded;
-  if (load_ == Load::KeywordModelOnly)
-    loaded = loadKeywordModel(shaderPath, options_, diagnostics);
-  else if (const EmbeddedShader* embedded = sources_.embedded.find(manifestName))
-    loaded = loadEmbeddedShader(*embedded, diagnostics);
-  else if (sources_.manifestDirectory)
-    loaded = loadManifest((fs::path(*sources_.manifestDirectory) / manifestName).string(), diagnostics);
-  else
-    loaded = compileAndLoad(shaderPath, options_, diagnostics);
+  std::optional<LoadedShader> loaded = load(shaderPath, diagnostics);
   auto& slot = shaders_[shaderPath];
   if (loaded) slot = std::make_unique<LoadedShader>(std::move(*loaded));
   return slot.get();

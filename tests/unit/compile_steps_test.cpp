@@ -10,7 +10,7 @@
 #include "prism/io/atomic_file.h"
 #include "prism/compiler/build_stamp.h"
 #include "prism/compiler/compile_pipeline.h"
-#include "prism/compiler/content_hash.h"
+#include "prism/manifest/content_hash.h"
 #include "prism/compiler/pipeline/compile_programs.h"
 #include "prism/compiler/pipeline/dedupe_programs.h"
 #include "prism/compiler/pipeline/link_stages.h"

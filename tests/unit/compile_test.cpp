@@ -9,7 +9,7 @@
 
 #include "prism/io/atomic_file.h"
 #include "prism/compiler/compile_pipeline.h"
-#include "prism/compiler/content_hash.h"
+#include "prism/manifest/content_hash.h"
 #include "prism/manifest/manifest_writer.h"
 #include "run_command.h"
 #include "temp_dir.h"

@@ -3,7 +3,7 @@
 #include <chrono>
 #include <mutex>
 
-#include "prism/compiler/content_hash.h"
+#include "prism/manifest/content_hash.h"
 #include "prism/compiler/glslang_frontend.h"
 #include "prism/compiler/parallel.h"
 #include "prism/compiler/pipeline/reported_once.h"

@@ -2,7 +2,7 @@
 
 #include <unordered_map>
 
-#include "prism/compiler/content_hash.h"
+#include "prism/manifest/content_hash.h"
 
 namespace prism::pipeline {
 

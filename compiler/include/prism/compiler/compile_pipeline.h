@@ -30,6 +30,7 @@
 
 #include "prism/compiler/compile_options.h"
 #include "prism/manifest/manifest.h"
+#include "prism/manifest/manifest_files.h"
 #include "prism/compiler/shader_variants.h"
 #include "prism/diagnostics/diagnostic.h"
 
@@ -71,9 +72,6 @@ std::optional<CompiledShader> expandShaderFile(const std::string& path, const Co
 // Writes blobs, extra files and, last, the manifest, each atomically.
 bool writeCompiledShader(const CompiledShader& shader, const std::string& outputDirectory,
                          DiagnosticList& diagnostics);
-
-// "My Shader.shader" -> "My Shader.manifest.json"
-std::string manifestFileName(const std::string& shaderPath);
 
 struct BuildResult {
   CompileStats stats;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "prism/compiler/glslang_frontend.h"
+#include "prism/manifest/reflection.h"
 #include "prism/diagnostics/diagnostic.h"
 #include "prism/manifest/reflection.h"
 

@@ -1,15 +1,15 @@
-#include "prism/runtime/embedded_source.h"
+#include "prism/tools/embedded_source.h"
 
 #include <cctype>
 #include <filesystem>
 
-#include "prism/compiler/content_hash.h"
-#include "prism/compiler/source_files.h"
+#include "prism/io/read_file.h"
+#include "prism/manifest/content_hash.h"
 #include "prism/manifest/manifest_reader.h"
 
 namespace fs = std::filesystem;
 
-namespace prism::runtime {
+namespace prism::tools {
 namespace {
 
 // A C string literal: printable ASCII as is, anything else as a three-digit
@@ -132,4 +132,4 @@ EmbeddedSource generateEmbeddedSource(const std::vector<ShaderToEmbed>& shaders,
   return out;
 }
 
-}  // namespace prism::runtime
+}  // namespace prism::tools

@@ -1,0 +1,41 @@
+#include "frame_stats.h"
+
+#include <algorithm>
+
+namespace prism::runtime {
+
+void describeFrame(const scene::Scene& scene, const FramePlan& plan, FrameStats& stats, std::vector<DrawInfo>& draws) {
+  stats.drawCalls = plan.draws.size();
+  stats.batches = plan.batches;
+  stats.savedByBatching = plan.savedByBatching;
+  stats.lights = plan.lights;
+  stats.fallbacks = plan.fallbacks;
+  for (const PlannedDraw& draw : plan.draws) {
+    const manifest::Variant& variant = draw.pass->variants[draw.variant];
+    const std::string lightMode = draw.pass->lightMode.value_or("");
+    ++stats.drawsPerLightMode[lightMode];
+    auto use = std::find_if(stats.variantsUsed.begin(), stats.variantsUsed.end(), [&](const VariantUse& u) {
+      return u.shader == draw.loaded->name && u.pass == draw.pass->index && u.keywords == variant.keywords;
+    });
+    if (use == stats.variantsUsed.end()) {
+      stats.variantsUsed.push_back({draw.loaded->name, draw.pass->index, lightMode, variant.keywords, 0});
+      use = stats.variantsUsed.end() - 1;
+    }
+    ++use->draws;
+    DrawInfo info;
+    for (size_t o : draw.objects) info.objects.push_back(scene.objects[o].name);
+    info.shader = draw.loaded->name;
+    info.pass = draw.pass->index;
+    info.lightMode = lightMode;
+    info.keywords = variant.keywords;
+    info.exactVariant = draw.exactVariant;
+    info.blend = draw.state.blend.enabled ? std::string(manifest::enumName(draw.state.blend.src)) + " " +
+                                                manifest::enumName(draw.state.blend.dst)
+                                          : "Off";
+    info.zWrite = draw.state.zWrite;
+    if (draw.light) info.light = scene.lights[draw.light->light].name;
+    draws.push_back(std::move(info));
+  }
+}
+
+}  // namespace prism::runtime
