@@ -17,5 +17,5 @@ set_target_properties(prism_manifest PROPERTIES EXPORT_NAME manifest)
 add_library(Prism::manifest ALIAS prism_manifest)
 target_compile_features(prism_manifest PUBLIC cxx_std_17)
 target_link_libraries(prism_manifest
-  PUBLIC prism_variants prism_diagnostics nlohmann_json::nlohmann_json
+  PUBLIC prism_variants prism_scene prism_diagnostics nlohmann_json::nlohmann_json
   PRIVATE $<BUILD_INTERFACE:prism_warnings>)

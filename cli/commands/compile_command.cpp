@@ -113,8 +113,9 @@ int runCompileCommand(const std::vector<std::string>& args) {
   options.stripDebugInfo = parsed.has("strip-debug");
   options.halfPrecision = parsed.has("half");
   if (auto text = parsed.value("color-space")) {
-    if (*text != "gamma" && *text != "linear") return usageError("--color-space is gamma or linear, got '" + *text + "'");
-    options.colorSpace = *text == "gamma" ? ColorSpace::Gamma : ColorSpace::Linear;
+    const std::optional<scene::ColorSpace> space = scene::parseColorSpace(*text);
+    if (!space) return usageError("--color-space is gamma or linear, got '" + *text + "'");
+    options.colorSpace = *space;
   }
   if (auto text = parsed.value("emit")) {
     size_t start = 0;

@@ -95,8 +95,7 @@ int runValidateCommand(const std::vector<std::string>& args) {
     options.height = h;
   }
   if (auto space = parsed.value("color-space")) {
-    if (*space == "gamma") options.colorSpaces = {ColorSpace::Gamma};
-    else if (*space == "linear") options.colorSpaces = {ColorSpace::Linear};
+    if (const std::optional<scene::ColorSpace> one = scene::parseColorSpace(*space)) options.colorSpaces = {*one};
     else if (*space != "both") return usage("--color-space is gamma, linear or both, got '" + *space + "'");
   }
   options.compile.includes.includeDirs = parsed.values("I");

@@ -42,7 +42,7 @@ std::string buildStampPath(const std::string& cacheDirectory, const std::string&
   h.field("prism " PRISM_VERSION).field(glslangVersion()).field(spirvToolsVersion());
   h.field(shaderPath).field(fs::absolute(outputDirectory).lexically_normal().string());
   h.field(optimizationLevelName(options.optimize)).field(options.stripDebugInfo ? "strip" : "keep");
-  h.field(colorSpaceName(options.colorSpace));
+  h.field(scene::colorSpaceName(options.colorSpace));
   if (options.halfPrecision) h.field("half");
   for (const std::string& language : options.emit) h.field("emit " + language);
   for (const std::string& dir : options.includes.includeDirs) h.field("-I " + dir);

@@ -526,9 +526,13 @@ void readManifest(Reader& r, const json& j, Manifest& manifest) {
     r.checkKeys(*options, "/options", {"optimize", "stripDebugInfo", "colorSpace", "halfPrecision"});
     r.string(*options, "/options", "optimize", manifest.options.optimize);
     r.boolean(*options, "/options", "stripDebugInfo", manifest.options.stripDebugInfo);
-    if (r.string(*options, "/options", "colorSpace", manifest.options.colorSpace) &&
-        manifest.options.colorSpace != "gamma" && manifest.options.colorSpace != "linear")
-      r.error("/options/colorSpace", "expected gamma or linear");
+    std::string colorSpace;
+    if (r.string(*options, "/options", "colorSpace", colorSpace)) {
+      if (const std::optional<scene::ColorSpace> space = scene::parseColorSpace(colorSpace))
+        manifest.options.colorSpace = *space;
+      else
+        r.error("/options/colorSpace", "expected gamma or linear");
+    }
     if (options->contains("halfPrecision")) {
       r.boolean(*options, "/options", "halfPrecision", manifest.options.halfPrecision);
       if (!manifest.options.halfPrecision) r.error("/options/halfPrecision", "written only when true");

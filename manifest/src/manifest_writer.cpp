@@ -202,7 +202,7 @@ ordered_json manifestJson(const Manifest& manifest) {
   j["source"] = manifest.source;
   j["options"] = {{"optimize", manifest.options.optimize},
                   {"stripDebugInfo", manifest.options.stripDebugInfo},
-                  {"colorSpace", manifest.options.colorSpace}};
+                  {"colorSpace", scene::colorSpaceName(manifest.options.colorSpace)}};
   if (manifest.options.halfPrecision) j["options"]["halfPrecision"] = true;
   ordered_json properties = ordered_json::array();
   for (const ShaderProperty& p : manifest.properties) properties.push_back(propertyJson(p));

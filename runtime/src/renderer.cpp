@@ -78,7 +78,6 @@ scene::Image RecordedFrame::draw(size_t drawCount) {
   return image;
 }
 
-const char* colorSpaceName(scene::ColorSpace space) { return space == scene::ColorSpace::Linear ? "linear" : "gamma"; }
 
 }  // namespace
 
@@ -125,11 +124,11 @@ std::optional<RenderResult> Renderer::render(const scene::Scene& scene, const Re
   if (!sceneMeshes) return std::nullopt;
   auto plan = planFrame(scene, sceneMeshes->infos, state.shadersFor(scene.colorSpace), options.plan, diagnostics);
   if (!plan) return std::nullopt;
-  const std::string wanted = colorSpaceName(scene.colorSpace);
   for (const PlannedDraw& draw : plan->draws)
-    if (draw.loaded->colorSpace != wanted) {
+    if (draw.loaded->colorSpace != scene.colorSpace) {
       diagnostics.error({scene.file, 0, 0}, "shader '" + draw.loaded->name + "' was compiled for " +
-                                                draw.loaded->colorSpace + " space but the scene is " + wanted);
+                                                scene::colorSpaceName(draw.loaded->colorSpace) +
+                                                " space but the scene is " + scene::colorSpaceName(scene.colorSpace));
       return std::nullopt;
     }
 

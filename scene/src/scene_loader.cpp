@@ -241,8 +241,7 @@ std::optional<Scene> parseScene(const std::string& text, const std::string& path
   }
   std::string colorSpace = "gamma";
   r.string(root, "colorSpace", "", colorSpace);
-  if (colorSpace == "gamma") scene.colorSpace = ColorSpace::Gamma;
-  else if (colorSpace == "linear") scene.colorSpace = ColorSpace::Linear;
+  if (const std::optional<ColorSpace> space = parseColorSpace(colorSpace)) scene.colorSpace = *space;
   else r.error("/colorSpace", "expected \"gamma\" or \"linear\"");
   if (root.contains("camera") && r.isObject(root["camera"], "/camera")) {
     const json& c = root["camera"];

@@ -60,7 +60,7 @@ TEST(UnityDefines, InTheDocumentedOrder) {
 
 TEST(UnityDefines, LinearAndNoLightModeDefineNeither) {
   pipeline::StageDefineInputs inputs;
-  inputs.colorSpace = ColorSpace::Linear;
+  inputs.colorSpace = scene::ColorSpace::Linear;
   EXPECT_EQ(names(pipeline::unityPredefinedMacros(inputs)),
             (std::vector<std::string>{"SHADER_API_VULKAN=1", "SHADER_TARGET=25", "UNITY_VERSION=540",
                                       "SHADER_STAGE_VERTEX=1"}));

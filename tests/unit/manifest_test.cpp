@@ -64,7 +64,7 @@ TEST(Manifest, ReadsTheTypedModel) {
 
 TEST(Manifest, KeywordSetScopeSurvivesReading) {
   Manifest m;
-  m.options = {"performance", false, "gamma", false};
+  m.options = {"performance", false, scene::ColorSpace::Gamma, false};
   Pass& pass = m.passes.emplace_back();
   variants::KeywordDeclaration d;
   d.scope = variants::KeywordScope::Local;

@@ -40,12 +40,12 @@ TEST(ShaderCache, AProviderBuildsForTheCachesColourSpace) {
   options.cacheDirectory = std::nullopt;
   tools::CompilingShaderProvider compiler(options);
   const std::string tutorial = std::string(sourceDir()) + "/examples/tutorial/My First Lighting Shader.shader";
-  for (const auto& [space, name] : {std::pair{scene::ColorSpace::Gamma, "gamma"}, {scene::ColorSpace::Linear, "linear"}}) {
+  for (const scene::ColorSpace space : {scene::ColorSpace::Gamma, scene::ColorSpace::Linear}) {
     runtime::ShaderCache cache({{}, std::nullopt, &compiler}, space);
     DiagnosticList d;
     const runtime::LoadedShader* shader = cache.get(tutorial, d);
     ASSERT_TRUE(shader) << messages(d);
-    EXPECT_EQ(shader->colorSpace, name);
+    EXPECT_EQ(shader->colorSpace, space);
     EXPECT_FALSE(shader->blobs.empty());
   }
 }

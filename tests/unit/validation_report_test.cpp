@@ -18,7 +18,7 @@ ValidationReport sampleReport() {
   pass.name = "Custom_Shader-gamma-forwardadd-point";
   pass.scene = "forwardadd-point";
   pass.description = "a point light of range 3.5 close to the objects";
-  pass.colorSpace = "gamma";
+  pass.colorSpace = scene::ColorSpace::Gamma;
   pass.variants = {{"Custom/Shader", 1, "ForwardAdd", {"POINT"}}};
   pass.standardModel = true;
   pass.metrics.sameSize = true;
@@ -40,7 +40,7 @@ ValidationReport sampleReport() {
   checks.name = "Unlit-gamma-forwardbase";
   checks.scene = "forwardbase";
   checks.description = "render checks <only>";
-  checks.colorSpace = "gamma";
+  checks.colorSpace = scene::ColorSpace::Gamma;
   checks.variants = {{"Unlit", 0, "ForwardBase", {}}};
   checks.metrics.psnr = std::numeric_limits<double>::infinity();
   r.cases = {pass, fail, checks};

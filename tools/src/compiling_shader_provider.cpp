@@ -23,7 +23,7 @@ std::optional<runtime::LoadedShader> CompilingShaderProvider::compiledShader(con
                                                                              scene::ColorSpace colorSpace,
                                                                              DiagnosticList& diagnostics) {
   CompileOptions options = options_;
-  options.colorSpace = colorSpace == scene::ColorSpace::Linear ? ColorSpace::Linear : ColorSpace::Gamma;
+  options.colorSpace = colorSpace;
   options.noteDescriptorLayouts = false;  // a note for readers of `prism compile`, not for a renderer
   auto compiled = compileShader(shaderPath, options, diagnostics);
   if (!compiled) return std::nullopt;

@@ -120,7 +120,7 @@ std::string reportJson(const ValidationReport& r) {
       variants.push_back({{"shader", v.shader}, {"pass", v.pass}, {"lightMode", v.lightMode}, {"keywords", v.keywords}});
     cases.push_back({{"name", c.name},
                      {"scene", c.scene},
-                     {"colorSpace", c.colorSpace},
+                     {"colorSpace", scene::colorSpaceName(c.colorSpace)},
                      {"variants", variants},
                      {"judgedBy", c.standardModel ? "reference" : "render checks"},
                      {"passed", c.passed()},

@@ -18,11 +18,6 @@ namespace {
 namespace fs = std::filesystem;
 using scene::Vec4;
 
-const char* spaceName(ColorSpace s) { return s == ColorSpace::Linear ? "linear" : "gamma"; }
-scene::ColorSpace sceneSpace(ColorSpace s) {
-  return s == ColorSpace::Linear ? scene::ColorSpace::Linear : scene::ColorSpace::Gamma;
-}
-ColorSpace compileSpace(scene::ColorSpace s) { return s == scene::ColorSpace::Linear ? ColorSpace::Linear : ColorSpace::Gamma; }
 
 std::string fileSafe(const std::string& text) {
   std::string out;
@@ -70,7 +65,7 @@ class Validator {
 
   bool prepare() { return writeExerciseTextures(textures_, diagnostics_); }
   // A .shader compiled for `space` into the work folder (once).
-  const ShaderUnderTest* compiled(const std::string& shaderPath, ColorSpace space);
+  const ShaderUnderTest* compiled(const std::string& shaderPath, scene::ColorSpace space);
   const ShaderUnderTest* fromManifest(const std::string& manifestPath);
   void exerciseEveryVariant(const ShaderUnderTest& shader);
   bool validateSceneFile(const std::string& path, std::string manifestDirectory);
@@ -110,8 +105,8 @@ const ShaderUnderTest* Validator::fromManifest(const std::string& manifestPath) 
   return (shaders_[manifestPath] = std::move(s)).get();
 }
 
-const ShaderUnderTest* Validator::compiled(const std::string& shaderPath, ColorSpace space) {
-  const std::string folder = (fs::path(options_.workDirectory) / "manifests" / spaceName(space)).string();
+const ShaderUnderTest* Validator::compiled(const std::string& shaderPath, scene::ColorSpace space) {
+  const std::string folder = (fs::path(options_.workDirectory) / "manifests" / scene::colorSpaceName(space)).string();
   const std::string manifest = (fs::path(folder) / manifestFileName(shaderPath)).string();
   if (auto it = shaders_.find(manifest); it != shaders_.end()) return it->second.get();
   CompileOptions compile = options_.compile;
@@ -126,7 +121,7 @@ ValidationCase Validator::runCase(const scene::Scene& scene, const std::string& 
                                   const std::optional<VariantId>& target, std::string name, bool strict) {
   ValidationCase c;
   c.name = fileSafe(name);
-  c.colorSpace = scene.colorSpace == scene::ColorSpace::Linear ? "linear" : "gamma";
+  c.colorSpace = scene.colorSpace;
   if (target) c.variants.push_back(*target);
 
   runtime::RendererOptions renderer;
@@ -225,19 +220,19 @@ ValidationCase Validator::runCase(const scene::Scene& scene, const std::string& 
 
 void Validator::exerciseEveryVariant(const ShaderUnderTest& shader) {
   const runtime::LoadedShader& s = *shader.loaded;
-  const ColorSpace space = s.colorSpace == "linear" ? ColorSpace::Linear : ColorSpace::Gamma;
+  const scene::ColorSpace space = s.colorSpace;
   for (const manifest::Pass& pass : s.passes)
     for (const manifest::Variant& variant : pass.variants) {
       const std::string lightMode = pass.lightMode.value_or("");
       const VariantId id{s.name, pass.index, lightMode, variant.keywords};
-      auto exercise = exerciseScene(s.source, lightMode, variant.keywords, sceneSpace(space), options_.width,
+      auto exercise = exerciseScene(s.source, lightMode, variant.keywords, space, options_.width,
                                     options_.height, textures_);
       if (!exercise) {
         report_.skipped.push_back({id, "LightMode '" + lightMode + "' is not drawn by the forward renderer"});
         continue;
       }
       ValidationCase c = runCase(exercise->scene, shader.manifestDirectory, id,
-                                 s.name + "-" + spaceName(space) + "-" + exercise->name, true);
+                                 s.name + "-" + scene::colorSpaceName(space) + "-" + exercise->name, true);
       c.scene = exercise->name;
       c.description = exercise->description;
       report_.cases.push_back(std::move(c));
@@ -250,14 +245,14 @@ bool Validator::validateSceneFile(const std::string& path, std::string manifestD
   if (manifestDirectory.empty()) {
     // Every shader the scene uses, compiled for its colour space.
     for (const scene::Object& o : scene->objects) {
-      const ShaderUnderTest* s = compiled(o.material.shader, compileSpace(scene->colorSpace));
+      const ShaderUnderTest* s = compiled(o.material.shader, scene->colorSpace);
       if (!s) return false;
       manifestDirectory = s->manifestDirectory;
     }
   }
   ValidationCase c = runCase(*scene, manifestDirectory, std::nullopt,
                              fs::path(path).stem().stem().string() + "-" +
-                                 (scene->colorSpace == scene::ColorSpace::Linear ? "linear" : "gamma"),
+                                 scene::colorSpaceName(scene->colorSpace),
                              false);
   c.scene = path;
   c.description = "scene file";
@@ -301,7 +296,7 @@ std::optional<ValidationReport> validate(const std::string& input, const Validat
       if (const ShaderUnderTest* s = validator.fromManifest(input)) shaders.push_back(s);
     } else if (endsWith(input, ".shader")) {
       if (!fs::exists(input, error)) diagnostics.error({input, 0, 0}, "cannot open file");
-      for (ColorSpace space : options.colorSpaces)
+      for (scene::ColorSpace space : options.colorSpaces)
         if (!diagnostics.hasErrors())
           if (const ShaderUnderTest* s = validator.compiled(input, space)) shaders.push_back(s);
     } else {

@@ -9,7 +9,7 @@ manifest::Manifest assembleManifest(const ManifestInputs& inputs) {
   out.properties.assign(inputs.ast.properties.begin(), inputs.ast.properties.end());
   const CompileOptions& options = inputs.options;
   out.options = {optimizationLevelName(options.optimize), options.stripDebugInfo,
-                      colorSpaceName(options.colorSpace), options.halfPrecision};
+                      options.colorSpace, options.halfPrecision};
   for (size_t p = 0; p < inputs.passes.size(); ++p) {
     const PassVariants& pass = inputs.passes[p];
     manifest::Pass entry;

@@ -25,7 +25,7 @@ std::vector<PredefinedMacro> unityPredefinedMacros(const StageDefineInputs& inpu
       {"SHADER_TARGET", shaderTargetNumber(inputs.target)},
       {"UNITY_VERSION", "540"},
   };
-  if (inputs.colorSpace == ColorSpace::Gamma) macros.push_back({"UNITY_COLORSPACE_GAMMA", "1"});
+  if (inputs.colorSpace == scene::ColorSpace::Gamma) macros.push_back({"UNITY_COLORSPACE_GAMMA", "1"});
   if (inputs.halfPrecision) macros.push_back({"PRISM_HALF_PRECISION", "1"});
   macros.push_back({inputs.stage == ShaderStage::Vertex ? "SHADER_STAGE_VERTEX" : "SHADER_STAGE_FRAGMENT", "1"});
   if (inputs.lightMode) macros.push_back({"UNITY_PASS_" + upper(*inputs.lightMode), "1"});

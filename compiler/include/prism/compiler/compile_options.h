@@ -11,17 +11,16 @@
 #include "prism/compiler/source_files.h"
 #include "prism/compiler/spirv_tools.h"
 #include "prism/compiler/variant_collection.h"
+#include "prism/scene/color_space.h"
 #include "prism/variants/expansion.h"
 #include "prism/variants/shortcut_table.h"
 
 namespace prism {
 
-enum class ColorSpace { Gamma, Linear };
-
 struct CompileOptions {
   OptimizationLevel optimize = OptimizationLevel::Performance;
   bool stripDebugInfo = false;
-  ColorSpace colorSpace = ColorSpace::Gamma;  // gamma defines UNITY_COLORSPACE_GAMMA
+  scene::ColorSpace colorSpace = scene::ColorSpace::Gamma;  // gamma defines UNITY_COLORSPACE_GAMMA
   bool halfPrecision = false;                 // `half` as 16-bit floats (compileStage)
   std::vector<std::string> emit;              // any of "glsl", "msl", "hlsl"
   unsigned jobs = 0;                          // 0: one per core
@@ -39,9 +38,6 @@ struct CompileOptions {
   // Called as unique programs finish (from worker threads, one at a time).
   std::function<void(size_t done, size_t total)> progress;
 };
-
-// "gamma" or "linear", as the manifest and the build stamp spell it.
-const char* colorSpaceName(ColorSpace space);
 
 // The shortcut table the options name, else the built-in one.
 const variants::ShortcutTable& shortcutTableOf(const CompileOptions& options);

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "prism/scene/color_space.h"
 #include "prism/manifest/reflection.h"
 #include "prism/manifest/render_state.h"
 #include "prism/manifest/shader_property.h"
@@ -53,7 +54,7 @@ struct Pass {
 struct Options {
   std::string optimize;
   bool stripDebugInfo = false;
-  std::string colorSpace;      // "gamma" or "linear": what the variants were compiled for
+  scene::ColorSpace colorSpace = scene::ColorSpace::Gamma;  // what the variants were compiled for
   bool halfPrecision = false;  // 16-bit half: needs shaderFloat16; written only when set
 };
 

@@ -31,7 +31,7 @@ struct LoadedBlob {
 struct LoadedShader {
   std::string name;
   std::string source;      // the .shader file
-  std::string colorSpace;  // what the variants were compiled for
+  scene::ColorSpace colorSpace = scene::ColorSpace::Gamma;  // what the variants were compiled for
   bool halfPrecision = false;  // compiled with 16-bit half: needs shaderFloat16
   std::vector<manifest::ShaderProperty> properties;
   // Render state with property references resolved per material; keyword

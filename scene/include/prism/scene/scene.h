@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "prism/diagnostics/diagnostic.h"
+#include "prism/scene/color_space.h"
 #include "prism/scene/math.h"
 
 namespace prism::scene {
 
-enum class ColorSpace { Gamma, Linear };
 enum class LightType { Directional, Point, Spot };
 enum class RenderMode { Auto, Important, NotImportant };
 

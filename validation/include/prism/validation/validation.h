@@ -30,7 +30,7 @@ struct ValidationCase {
   std::string name;         // unique, for file names: "<shader>-<colour space>-<scene>"
   std::string scene;        // the exercising scene's name, or the scene file
   std::string description;
-  std::string colorSpace;   // "gamma" or "linear"
+  scene::ColorSpace colorSpace = scene::ColorSpace::Gamma;
   std::vector<VariantId> variants;  // the variant an exercising scene targets, or those a scene file drew
   bool standardModel = false;       // judged against the reference
   reference::ComparisonMetrics metrics;
@@ -58,7 +58,7 @@ struct ValidationOptions {
   LightingModel model = LightingModel::Auto;
   double thresholdSteps = 1;  // same-model: max error on non-edge pixels, in 8-bit output steps
   int width = 128, height = 128;  // of the exercising scenes
-  std::vector<ColorSpace> colorSpaces = {ColorSpace::Gamma, ColorSpace::Linear};  // for a .shader input
+  std::vector<scene::ColorSpace> colorSpaces = {scene::ColorSpace::Gamma, scene::ColorSpace::Linear};  // for a .shader input
   std::vector<std::string> scenes;  // given: these scenes instead of the exercising ones
   std::string workDirectory;        // generated textures and compiled manifests go here
   CompileOptions compile;           // includes (and shaderlib) for compiling

@@ -23,7 +23,7 @@ struct StageDefineInputs {
   ShaderStage stage = ShaderStage::Vertex;
   std::string target = "2.5";            // `#pragma target`
   std::optional<std::string> lightMode;  // the pass's LightMode tag, when it has one
-  ColorSpace colorSpace = ColorSpace::Gamma;
+  scene::ColorSpace colorSpace = scene::ColorSpace::Gamma;
   bool halfPrecision = false;
   std::vector<std::string> keywords;  // the variant's keywords this stage sees, in keyword order
 };
