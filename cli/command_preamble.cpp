@@ -8,6 +8,15 @@ namespace prism::cli {
 
 int CommandArguments::usageError(const std::string& message) const { return cli::usageError(command, message); }
 
+std::optional<int> readMaxVariants(const CommandArguments& command, uint64_t& maxVariants) {
+  const std::optional<std::string> text = command.parsed.value("max-variants");
+  if (!text) return std::nullopt;
+  const std::optional<unsigned long long> n = parseCount(*text);
+  if (!n || *n == 0) return command.usageError("--max-variants needs a positive whole number, got '" + *text + "'");
+  maxVariants = *n;
+  return std::nullopt;
+}
+
 void CommandArguments::report(const DiagnosticList& diagnostics) const {
   writeDiagnostics(std::cerr, diagnostics, diagnosticsFormat);
 }

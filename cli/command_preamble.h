@@ -4,6 +4,7 @@
 // arguments, and usage errors with one message shape and exit status 2.
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,5 +47,9 @@ struct CommandStart {
 };
 
 CommandStart startCommand(const CommandSpec& spec, const std::vector<std::string>& args);
+
+// `--max-variants N` (variants, compile, collect) into `maxVariants` when given;
+// the usage error's exit status when N is not a positive whole number.
+std::optional<int> readMaxVariants(const CommandArguments& command, uint64_t& maxVariants);
 
 }  // namespace prism::cli

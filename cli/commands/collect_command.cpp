@@ -53,11 +53,7 @@ int runCollectCommand(const std::vector<std::string>& args) {
   const std::string& output = *command.output;
 
   CompileOptions options;
-  if (auto text = parsed.value("max-variants")) {
-    auto n = parseCount(*text);
-    if (!n || *n == 0) return command.usageError("--max-variants needs a positive whole number, got '" + *text + "'");
-    options.expansion.maxVariants = *n;
-  }
+  if (const std::optional<int> exit = readMaxVariants(command, options.expansion.maxVariants)) return *exit;
   options.includes.includeDirs = parsed.values("I");
   options.includes.shaderlibDir = bundledShaderlibDir();
   DiagnosticList diagnostics;

@@ -131,11 +131,7 @@ int runCompileCommand(const std::vector<std::string>& args) {
   }
   if (parsed.has("no-cache") && parsed.has("cache")) return usageError("--cache and --no-cache contradict");
   if (!parsed.has("no-cache")) options.cacheDirectory = parsed.value("cache").value_or(CompileCache::defaultDirectory());
-  if (auto text = parsed.value("max-variants")) {
-    auto n = parseCount(*text);
-    if (!n || *n == 0) return usageError("--max-variants needs a positive whole number, got '" + *text + "'");
-    options.expansion.maxVariants = *n;
-  }
+  if (const std::optional<int> exit = readMaxVariants(command, options.expansion.maxVariants)) return *exit;
   const bool json = parsed.has("json");
 
   DiagnosticList setup;

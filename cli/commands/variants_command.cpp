@@ -62,11 +62,7 @@ int runVariantsCommand(const std::vector<std::string>& args) {
   const ParsedArguments& parsed = command.parsed;
 
   variants::ExpansionOptions expansion;
-  if (auto text = parsed.value("max-variants")) {
-    auto n = parseCount(*text);
-    if (!n || *n == 0) return command.usageError("--max-variants needs a positive whole number, got '" + *text + "'");
-    expansion.maxVariants = *n;
-  }
+  if (const std::optional<int> exit = readMaxVariants(command, expansion.maxVariants)) return *exit;
   size_t listLimit = 4096;
   if (auto text = parsed.value("list-limit")) {
     auto n = parseCount(*text);
