@@ -31,6 +31,7 @@ endif()
 
 include(GNUInstallDirs)
 find_package(nlohmann_json 3.10 REQUIRED)
+include(cmake/PrismLibrary.cmake)
 
 add_subdirectory(diagnostics)
 add_subdirectory(io)

@@ -7,47 +7,47 @@ find_package(spirv_cross_hlsl CONFIG REQUIRED)
 find_package(spirv_cross_msl CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
-add_library(prism_compiler
-  src/shaderlab/lexer.cpp
-  src/shaderlab/parser.cpp
-  src/shaderlab/pragma_scanner.cpp
-  src/shader_variants.cpp
-  src/depfile.cpp
-  src/source_files.cpp
-  src/program_pragmas.cpp
-  src/glslang_frontend.cpp
-  src/spirv_tools.cpp
-  src/reflection.cpp
-  src/compile_cache.cpp
-  src/compile_options.cpp
-  src/compile_pipeline.cpp
-  src/build_stamp.cpp
-  src/pipeline/parse_and_expand.cpp
-  src/pipeline/pass_program.cpp
-  src/pipeline/unity_defines.cpp
-  src/pipeline/stage_jobs.cpp
-  src/pipeline/preprocess_stages.cpp
-  src/pipeline/reported_once.cpp
-  src/pipeline/dedupe_programs.cpp
-  src/pipeline/compile_programs.cpp
-  src/pipeline/link_stages.cpp
-  src/pipeline/blobs.cpp
-  src/pipeline/assemble_manifest.cpp
-  src/pipeline/emit_sources.cpp
-  src/variant_collection.cpp
-  src/variant_stripping.cpp
-)
-target_include_directories(prism_compiler PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-set_target_properties(prism_compiler PROPERTIES EXPORT_NAME compiler)
-add_library(Prism::compiler ALIAS prism_compiler)
-target_compile_features(prism_compiler PUBLIC cxx_std_17)
+prism_library(compiler
+  SOURCES
+    src/shaderlab/lexer.cpp
+    src/shaderlab/parser.cpp
+    src/shaderlab/pragma_scanner.cpp
+    src/shader_variants.cpp
+    src/depfile.cpp
+    src/source_files.cpp
+    src/program_pragmas.cpp
+    src/glslang_frontend.cpp
+    src/spirv_tools.cpp
+    src/reflection.cpp
+    src/compile_cache.cpp
+    src/compile_options.cpp
+    src/compile_pipeline.cpp
+    src/build_stamp.cpp
+    src/pipeline/parse_and_expand.cpp
+    src/pipeline/pass_program.cpp
+    src/pipeline/unity_defines.cpp
+    src/pipeline/stage_jobs.cpp
+    src/pipeline/preprocess_stages.cpp
+    src/pipeline/reported_once.cpp
+    src/pipeline/dedupe_programs.cpp
+    src/pipeline/compile_programs.cpp
+    src/pipeline/link_stages.cpp
+    src/pipeline/blobs.cpp
+    src/pipeline/assemble_manifest.cpp
+    src/pipeline/emit_sources.cpp
+    src/variant_collection.cpp
+    src/variant_stripping.cpp
+  PUBLIC prism_manifest prism_variants prism_io prism_diagnostics nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE glslang::glslang
+          glslang::SPIRV
+          glslang::glslang-default-resource-limits
+          glslang::HLSL
+          SPIRV-Tools-opt
+          SPIRV-Tools-static
+          spirv-cross-glsl
+          spirv-cross-hlsl
+          spirv-cross-msl
+          spirv-cross-core)
 target_compile_definitions(prism_compiler PRIVATE
   ENABLE_HLSL
   PRISM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(prism_compiler
-  PUBLIC prism_manifest prism_variants prism_io prism_diagnostics nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE $<BUILD_INTERFACE:prism_warnings>
-          glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits glslang::HLSL
-          SPIRV-Tools-opt SPIRV-Tools-static
-          spirv-cross-glsl spirv-cross-hlsl spirv-cross-msl spirv-cross-core)

@@ -4,34 +4,27 @@
 # ShaderProvider that tools pass in (tools/).
 find_package(Vulkan REQUIRED)
 
-add_library(prism_runtime
-  src/vulkan_context.cpp
-  src/gpu_resources.cpp
-  src/render_target.cpp
-  src/shader_library.cpp
-  src/material_resolution.cpp
-  src/unity_light_uniforms.cpp
-  src/frame_plan.cpp
-  src/uniform_writer.cpp
-  src/descriptors.cpp
-  src/vertex_layout.cpp
-  src/state_translation.cpp
-  src/pipeline_key.cpp
-  src/pipeline_cache.cpp
-  src/texture_cache.cpp
-  src/frame_resources.cpp
-  src/sky_pass.cpp
-  src/frame_stats.cpp
-  src/renderer.cpp
-)
-target_include_directories(prism_runtime PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-set_target_properties(prism_runtime PROPERTIES EXPORT_NAME runtime)
-add_library(Prism::runtime ALIAS prism_runtime)
-target_compile_features(prism_runtime PUBLIC cxx_std_17)
-target_link_libraries(prism_runtime
-  PUBLIC prism_manifest prism_scene prism_variants prism_diagnostics Vulkan::Vulkan
-  PRIVATE $<BUILD_INTERFACE:prism_warnings>)
+prism_library(runtime
+  SOURCES
+    src/vulkan_context.cpp
+    src/gpu_resources.cpp
+    src/render_target.cpp
+    src/shader_library.cpp
+    src/material_resolution.cpp
+    src/unity_light_uniforms.cpp
+    src/frame_plan.cpp
+    src/uniform_writer.cpp
+    src/descriptors.cpp
+    src/vertex_layout.cpp
+    src/state_translation.cpp
+    src/pipeline_key.cpp
+    src/pipeline_cache.cpp
+    src/texture_cache.cpp
+    src/frame_resources.cpp
+    src/sky_pass.cpp
+    src/frame_stats.cpp
+    src/renderer.cpp
+  PUBLIC prism_manifest prism_scene prism_variants prism_diagnostics Vulkan::Vulkan)
 
 # The runtime's own shaders (the procedural sky) are build outputs, embedded
 # like a game's. prism links the runtime, so prism_bootstrap (cli/: compile and

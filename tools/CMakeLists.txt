@@ -11,12 +11,8 @@ target_link_libraries(prism_embed PUBLIC prism_manifest prism_io prism_diagnosti
 # prism_tools: compiling shaders on the fly as a runtime ShaderProvider, and
 # the variant collector (`prism collect`), which plans frames over keyword
 # models.
-add_library(prism_tools
-  src/compiling_shader_provider.cpp
-  src/variant_collector.cpp
-)
-target_include_directories(prism_tools PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-set_target_properties(prism_tools PROPERTIES EXPORT_NAME tools)
-add_library(Prism::tools ALIAS prism_tools)
-target_link_libraries(prism_tools PUBLIC prism_compiler prism_runtime PRIVATE $<BUILD_INTERFACE:prism_warnings>)
+prism_library(tools
+  SOURCES
+    src/compiling_shader_provider.cpp
+    src/variant_collector.cpp
+  PUBLIC prism_compiler prism_runtime)
