@@ -12,6 +12,7 @@
 #include "commands.h"
 #include "prism/compiler/reflection.h"
 #include "prism/manifest/manifest_reader.h"
+#include "prism/io/read_file.h"
 #include "prism/manifest/manifest_writer.h"
 
 namespace prism::cli {
@@ -71,15 +72,6 @@ void printTable(std::ostream& out, const Titled& entry) {
   if (r.pushConstants) out << "  push constants " << r.pushConstants->name << ", " << r.pushConstants->size << " bytes\n";
 }
 
-bool readBytes(const std::string& path, std::string& bytes) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  bytes = buffer.str();
-  return true;
-}
-
 // The blobs of a manifest, each titled with the variants that use it.
 bool readManifest(const std::string& path, const std::string& text, std::vector<Titled>& out,
                   DiagnosticList& diagnostics) {
@@ -124,21 +116,20 @@ int runReflectCommand(const std::vector<std::string>& args) {
   const std::string& path = parsed.positional[0];
   DiagnosticList diagnostics;
   std::vector<Titled> entries;
-  std::string bytes;
-  if (!readBytes(path, bytes)) {
-    diagnostics.error({path, 0, 0}, "cannot open file");
-  } else if (std::filesystem::path(path).extension() == ".spv") {
-    if (bytes.size() % 4 != 0 || bytes.size() < 20) {
-      diagnostics.error({path, 0, 0}, "not a SPIR-V module: its size is not a whole number of 32-bit words");
+  if (const std::optional<std::string> bytes = readSourceFile(path, diagnostics)) {
+    if (std::filesystem::path(path).extension() == ".spv") {
+      if (bytes->size() % 4 != 0 || bytes->size() < 20) {
+        diagnostics.error({path, 0, 0}, "not a SPIR-V module: its size is not a whole number of 32-bit words");
+      } else {
+        std::vector<uint32_t> words(bytes->size() / 4);
+        std::memcpy(words.data(), bytes->data(), bytes->size());
+        if (auto reflection = reflectSpirv(words, {path, 0, 0}, diagnostics))
+          entries.push_back({path + " (" + stageName(reflection->stage) + ", " + reflection->entryPoint + ")",
+                             std::move(*reflection)});
+      }
     } else {
-      std::vector<uint32_t> words(bytes.size() / 4);
-      std::memcpy(words.data(), bytes.data(), bytes.size());
-      if (auto reflection = reflectSpirv(words, {path, 0, 0}, diagnostics))
-        entries.push_back({path + " (" + stageName(reflection->stage) + ", " + reflection->entryPoint + ")",
-                           std::move(*reflection)});
+      readManifest(path, *bytes, entries, diagnostics);
     }
-  } else {
-    readManifest(path, bytes, entries, diagnostics);
   }
   if (diagnostics.hasErrors()) {
     command.report(diagnostics);

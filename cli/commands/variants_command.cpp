@@ -9,6 +9,7 @@
 #include "../shaderlib_location.h"
 #include "commands.h"
 #include "prism/compiler/shaderlab/parser.h"
+#include "prism/io/read_file.h"
 #include "prism/tools/variant_collector.h"
 
 namespace prism::cli {
@@ -32,15 +33,6 @@ options:
 
 exit status: 0 success, 1 errors in the input, 2 bad usage
 )";
-
-bool readFile(const std::string& path, std::string& text) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  text = buffer.str();
-  return true;
-}
 
 const CommandSpec kCommand{
     "variants",
@@ -74,11 +66,7 @@ int runVariantsCommand(const std::vector<std::string>& args) {
   DiagnosticList setup;
   variants::ShortcutTable shortcuts = variants::ShortcutTable::builtin();
   for (const std::string& path : parsed.values("shortcuts")) {
-    std::string text;
-    if (!readFile(path, text))
-      setup.error({path, 0, 0}, "cannot open shortcut table");
-    else
-      shortcuts.load(text, path, setup);
+    if (const std::optional<std::string> text = readSourceFile(path, setup)) shortcuts.load(*text, path, setup);
   }
   IncludeResolver resolver;
   resolver.includeDirs = parsed.values("I");

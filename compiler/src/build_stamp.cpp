@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "prism/io/atomic_file.h"
+#include "prism/io/read_file.h"
 #include "prism/manifest/content_hash.h"
 #include "prism/compiler/glslang_frontend.h"
 #include "prism/compiler/pipeline/compile_programs.h"
@@ -17,11 +18,9 @@ namespace prism {
 namespace {
 
 std::string fileSha(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return "missing";
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return sha256Hex(buffer.str());
+  DiagnosticList unreadable;  // a file that cannot be read is simply not current
+  const std::optional<std::string> bytes = readSourceFile(path, unreadable);
+  return bytes ? sha256Hex(*bytes) : "missing";
 }
 
 // Every entry of `files` (path -> hash) names a file whose content has that hash.
@@ -58,12 +57,14 @@ std::string buildStampPath(const std::string& cacheDirectory, const std::string&
 
 std::optional<std::set<std::string>> upToDateDependencies(const std::string& stampPath,
                                                           const std::string& outputDirectory) {
-  std::ifstream in(stampPath);
-  if (!in) return std::nullopt;
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const nlohmann::json stamp = nlohmann::json::parse(buffer.str(), nullptr, /*allow_exceptions=*/false);
+  DiagnosticList unreadable;  // no stamp, or an unreadable one: build
+  const std::optional<std::string> text = readSourceFile(stampPath, unreadable);
+  if (!text) return std::nullopt;
+  const nlohmann::json stamp = nlohmann::json::parse(*text, nullptr, /*allow_exceptions=*/false);
   if (!stamp.is_object() || !stamp.contains("inputs") || !stamp.contains("outputs")) return std::nullopt;
+  // Every build writes at least its manifest: a stamp that names no output
+  // cannot vouch for an output folder (which may not even exist).
+  if (!stamp["outputs"].is_object() || stamp["outputs"].empty()) return std::nullopt;
   // Inputs are recorded with absolute or working-folder paths, outputs relative to the output folder.
   std::set<std::string> dependencies;
   if (!allCurrent(stamp["inputs"], fs::path(), &dependencies)) return std::nullopt;

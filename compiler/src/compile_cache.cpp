@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "prism/io/atomic_file.h"
+#include "prism/io/read_file.h"
 #include "prism/manifest/content_hash.h"
 #include "prism/manifest/manifest_reader.h"
 #include "prism/manifest/manifest_writer.h"
@@ -17,6 +18,8 @@ namespace prism {
 namespace {
 
 const std::string kMagic = "PRISM-CACHE 1\n";
+// Far above any stage program and its reflection.
+constexpr std::uintmax_t kMaxEntryBytes = std::uintmax_t{256} << 20;
 
 }  // namespace
 
@@ -31,11 +34,18 @@ std::string CompileCache::pathOf(const std::string& key) const {
 }
 
 std::optional<CompileCache::Entry> CompileCache::load(const std::string& key) {
-  std::ifstream in(pathOf(key), std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string file = buffer.str();
+  std::error_code absent;
+  if (!std::filesystem::exists(pathOf(key), absent)) return std::nullopt;
+  // A folder, device, FIFO or oversized file where an entry should be is corrupt, never read.
+  DiagnosticList unreadable;
+  const std::optional<std::string> bytes = readSourceFile(pathOf(key), unreadable, kMaxEntryBytes);
+  if (!bytes) {
+    // Out of the way, so that storing the recompiled entry makes a real file.
+    fs::remove(pathOf(key), absent);
+    ++corrupt_;
+    return std::nullopt;
+  }
+  const std::string& file = *bytes;
   // magic, 64 hex digits of the payload's SHA-256, newline, payload
   const size_t headerSize = kMagic.size() + 65;
   auto corrupt = [&]() -> std::optional<Entry> {

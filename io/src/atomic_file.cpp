@@ -1,5 +1,6 @@
 #include "prism/io/atomic_file.h"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -59,6 +60,30 @@ void removeStaleTemporariesOnce(const fs::path& target) {
   }
 }
 
+// Writes into a device or pipe. O_NONBLOCK on open: a FIFO that nobody reads
+// fails at once (ENXIO) instead of blocking forever; writing then blocks as usual.
+bool writeIntoDevice(const std::string& path, std::string_view content) {
+  errno = 0;
+  const int fd = ::open(path.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return false;
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  size_t done = 0;
+  bool ok = true;
+  while (done < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      ok = false;
+      break;
+    }
+    done += static_cast<size_t>(n);
+  }
+  const int savedErrno = errno;
+  if (::close(fd) != 0 && ok) return false;
+  errno = savedErrno;
+  return ok;
+}
+
 std::string reason() { return errno != 0 ? std::string(": ") + std::strerror(errno) : std::string(); }
 
 }  // namespace
@@ -69,13 +94,15 @@ bool writeFileAtomically(const std::string& path, std::string_view content, cons
   std::error_code ignored;
   const fs::file_status status = fs::status(path, ignored);
   if (fs::exists(status) && !fs::is_regular_file(status)) {
-    errno = 0;
-    std::ofstream out(path, std::ios::binary);
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.close();  // a full device (/dev/full) fails only when the buffer is flushed
-    if (out) return true;
-    diagnostics.error(at, "cannot write '" + path + "'" + reason());
-    return false;
+    if (fs::is_directory(status)) {
+      diagnostics.error(at, "cannot write '" + path + "': is a directory");
+      return false;
+    }
+    if (!writeIntoDevice(path, content)) {
+      diagnostics.error(at, "cannot write '" + path + "'" + reason());
+      return false;
+    }
+    return true;
   }
   removeStaleTemporariesOnce(path);
   static std::atomic<unsigned> counter{0};

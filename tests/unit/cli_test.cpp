@@ -387,3 +387,30 @@ TEST(CliCompile, AShaderTooLargeToExpandCompilesFromItsCollection) {
 
 }  // namespace
 }  // namespace prism::test
+
+namespace prism::test {
+namespace {
+
+// A device or a folder named as an input is refused at once, with the reason,
+// instead of reading without end or reporting nonsense.
+TEST(Cli, DevicesAndFoldersAsInputsAreRefusedWithTheReason) {
+  struct Case {
+    std::vector<std::string> args;
+    std::string error;
+  };
+  const std::vector<Case> cases = {
+      {{"variants", "/dev/zero"}, "/dev/zero: error: is not a regular file"},
+      {{"reflect", "/dev/zero"}, "/dev/zero: error: is not a regular file"},
+      {{"variants", "--shortcuts", "/dev/zero", std::string(sourceDir()) + "/" + kTutorial},
+       "/dev/zero: error: is not a regular file"},
+      {{"reflect", std::string(sourceDir()) + "/examples"}, std::string(sourceDir()) + "/examples: error: is a directory"},
+  };
+  for (const Case& c : cases) {
+    const auto r = runPrism(c.args);
+    EXPECT_EQ(r.exitCode, 1) << c.args[0] << " " << c.args[1];
+    EXPECT_NE(r.err.find(c.error), std::string::npos) << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace prism::test

@@ -2,6 +2,7 @@
 // abort: malformed stamps and cache entries, names that cannot be JSON.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <cstring>
@@ -185,6 +186,52 @@ TEST(CompileCache, AnEntryWithMalformedReflectionIsCorruptNotAnAbort) {
     EXPECT_EQ(again->stats.cacheHits, 0u) << reflection;
     EXPECT_FALSE(diagnostics.hasErrors());
   }
+}
+
+// A stamp that records no output vouches for nothing: with its output folder
+// gone, `{"inputs": {}, "outputs": {}}` must not make the build "up to date".
+TEST(BuildStamp, AStampWithoutOutputsIsNotUpToDate) {
+  TempDir cache, out;
+  CompileOptions o = options();
+  o.cacheDirectory = cache.str();
+  const std::string shader = source(kFragmentOnly);
+  DiagnosticList diagnostics;
+  ASSERT_TRUE(buildShader(shader, o, out.str() + "/manifests", diagnostics));
+  const std::string stamp = buildStampPath(cache.str(), shader, o, out.str() + "/manifests");
+  test::writeFile(stamp, R"({"inputs": {}, "outputs": {}})");
+  fs::remove_all(out.str() + "/manifests");
+  EXPECT_FALSE(upToDateDependencies(stamp, out.str() + "/manifests"));
+  auto built = buildShader(shader, o, out.str() + "/manifests", diagnostics);
+  ASSERT_TRUE(built);
+  EXPECT_FALSE(built->upToDate);
+  EXPECT_TRUE(fs::exists(out.str() + "/manifests"));
+}
+
+// Where an entry should be, a FIFO would block a plain read forever and a
+// link to /dev/zero would fill memory: both are corrupt entries, recompiled.
+TEST(CompileCache, AnEntryThatIsNotARegularFileIsCorruptAndNeverRead) {
+  TempDir cache;
+  CompileOptions o = options();
+  o.cacheDirectory = cache.str();
+  DiagnosticList diagnostics;
+  ASSERT_TRUE(compileShader(source(kFragmentOnly), o, diagnostics));
+  std::vector<std::string> entries;
+  for (const auto& entry : fs::recursive_directory_iterator(cache.str()))
+    if (entry.is_regular_file() && entry.path().extension() == ".entry") entries.push_back(entry.path().string());
+  ASSERT_GE(entries.size(), 2u);
+  for (size_t i = 0; i < entries.size(); ++i) {
+    fs::remove(entries[i]);
+    if (i % 2 == 0) {
+      ASSERT_EQ(mkfifo(entries[i].c_str(), 0600), 0);
+    } else {
+      fs::create_symlink("/dev/zero", entries[i]);
+    }
+  }
+  auto again = compileShader(source(kFragmentOnly), o, diagnostics);
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->stats.corruptCacheEntries, entries.size());
+  EXPECT_EQ(again->stats.cacheHits, 0u);
+  EXPECT_FALSE(diagnostics.hasErrors());
 }
 
 // JSON text is UTF-8; a shader whose file name is not cannot have a manifest,

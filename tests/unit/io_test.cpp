@@ -89,6 +89,22 @@ TEST(AtomicFile, MissingFolderIsAnErrorWithTheReason) {
   EXPECT_NE(error.find(": No such file or directory"), std::string::npos) << error;
 }
 
+// Writing into a FIFO that nobody reads fails at once instead of blocking; a
+// folder in the output's place is named as such.
+TEST(AtomicFile, FifoWithoutReaderAndFolderAreErrorsNotHangs) {
+  test::TempDir dir;
+  const std::string fifo = dir.str() + "/out.manifest.json";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  DiagnosticList diagnostics;
+  EXPECT_FALSE(writeFileAtomically(fifo, "{}", {fifo, 0, 0}, diagnostics));
+  ASSERT_EQ(diagnostics.size(), 1u);
+  EXPECT_EQ(diagnostics.items()[0].message, "cannot write '" + fifo + "': No such device or address");
+  DiagnosticList folder;
+  EXPECT_FALSE(writeFileAtomically(dir.str(), "{}", {dir.str(), 0, 0}, folder));
+  ASSERT_EQ(folder.size(), 1u);
+  EXPECT_EQ(folder.items()[0].message, "cannot write '" + dir.str() + "': is a directory");
+}
+
 // A pid that surely belongs to no process: a child that has been reaped.
 pid_t endedProcess() {
   const pid_t child = fork();
