@@ -412,5 +412,17 @@ TEST(Cli, DevicesAndFoldersAsInputsAreRefusedWithTheReason) {
   }
 }
 
+// A full disk is an error naming the reason, not a silent exit 0.
+TEST(Cli, OutputsOnAFullDiskAreErrorsWithTheReason) {
+  const std::string scene = std::string(sourceDir()) + "/examples/scenes/mixed-lights.scene.json";
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"collect", scene, "-o", "/dev/full"}, {"render", scene, "-o", "/dev/full"}}) {
+    const auto r = runPrism(args);
+    EXPECT_EQ(r.exitCode, 1) << args[0];
+    EXPECT_NE(r.err.find("/dev/full: error: cannot write '/dev/full': No space left on device"), std::string::npos)
+        << args[0] << ": " << r.err;
+  }
+}
+
 }  // namespace
 }  // namespace prism::test
