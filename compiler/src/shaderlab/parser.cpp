@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <limits>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -162,6 +164,8 @@ class Parser {
   void parseStencil(StencilState& stencil);
   void handleProgramBlock(Includes& includes, std::optional<Program>* target);
   std::optional<double> parseNumber(std::string_view what);
+  // `LOD n`: a whole number that fits an int.
+  std::optional<int> parseLod();
   std::optional<std::string> parseString(std::string_view what);
 
   Lexer lexer_;
@@ -245,6 +249,18 @@ void Parser::skipFixedFunctionCommand() {
     else
       error("expected '{' after '" + command + "', found " + describe(token_));
   }
+}
+
+std::optional<int> Parser::parseLod() {
+  const SourceLocation at = token_.location;
+  const std::optional<double> n = parseNumber("LOD");
+  if (!n) return std::nullopt;
+  // Checked before the cast: converting an out-of-range double to int is undefined.
+  if (!(*n >= 0 && *n <= std::numeric_limits<int>::max()) || *n != std::floor(*n)) {
+    error(at, "invalid LOD (expected a whole number from 0 to " + std::to_string(std::numeric_limits<int>::max()) + ")");
+    return std::nullopt;
+  }
+  return static_cast<int>(*n);
 }
 
 std::optional<double> Parser::parseNumber(std::string_view what) {
@@ -346,7 +362,7 @@ void Parser::parseCategory(Shader& shader, RenderState state, Tags tags, Include
       parseTags(tags);
     } else if (isWord("LOD")) {
       advance();
-      if (auto n = parseNumber("LOD")) lod = static_cast<int>(*n);
+      if (auto n = parseLod()) lod = *n;
     } else if (isWord("SubShader")) {
       parseSubShader(shader, state, tags, includes);
     } else if (isWord("Category")) {
@@ -386,7 +402,7 @@ void Parser::parseSubShader(Shader& shader, const RenderState& inherited, const 
       parseTags(sub.tags);
     } else if (isWord("LOD")) {
       advance();
-      if (auto lod = parseNumber("LOD")) sub.lod = static_cast<int>(*lod);
+      if (auto lod = parseLod()) sub.lod = *lod;
     } else if (isWord("Pass")) {
       sub.passes.push_back(parsePass(includes));
     } else if (isWord("UsePass")) {
@@ -614,7 +630,7 @@ std::optional<StateValue<int>> Parser::parseIndexState(std::string_view command)
   StateValue<int> value;
   value.property = number->property;
   if (!number->fromProperty()) {
-    if (number->value != static_cast<int>(number->value) || number->value < 0 || number->value > 255) {
+    if (!(number->value >= 0 && number->value <= 255) || number->value != std::floor(number->value)) {
       error(at, "invalid value for " + std::string(command) + " (expected a whole number from 0 to 255 or a [_Property])");
       return std::nullopt;
     }
