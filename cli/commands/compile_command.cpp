@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <map>
 
 #include "../command_preamble.h"
 #include "../shaderlib_location.h"
@@ -143,6 +144,15 @@ int runCompileCommand(const std::vector<std::string>& args) {
       options.keepOnly->merge(*collection);
       options.keepOnlyFiles.push_back(path);
     }
+  // Manifests are named by the shader's file name: a/X.shader and b/X.shader
+  // would silently overwrite each other's X.manifest.json.
+  std::map<std::string, std::string> writerOf;
+  for (const std::string& path : parsed.positional) {
+    const auto [first, inserted] = writerOf.emplace(manifestFileName(path), path);
+    if (!inserted && first->second != path)
+      setup.error({path, 0, 0}, "writes the same " + output + "/" + first->first + " as " + first->second +
+                                    "; compile them into different output folders");
+  }
   if (setup.hasErrors()) {
     command.report(setup);
     return kExitInputErrors;

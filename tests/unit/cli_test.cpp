@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "run_command.h"
+#include "temp_dir.h"
 
 namespace prism::test {
 namespace {
@@ -422,6 +423,31 @@ TEST(Cli, OutputsOnAFullDiskAreErrorsWithTheReason) {
     EXPECT_NE(r.err.find("/dev/full: error: cannot write '/dev/full': No space left on device"), std::string::npos)
         << args[0] << ": " << r.err;
   }
+}
+
+}  // namespace
+}  // namespace prism::test
+
+namespace prism::test {
+namespace {
+
+// Two shaders with one file name in different folders would write one
+// manifest: refused before anything is written, naming both.
+TEST(Cli, ShadersWithTheSameFileNameInOneOutputFolderAreRefused) {
+  TempDir dir;
+  const std::string tutorial = readFileOrEmpty(std::string(sourceDir()) + "/" + kTutorial);
+  ASSERT_FALSE(tutorial.empty());
+  std::filesystem::create_directories(dir.str() + "/a");
+  std::filesystem::create_directories(dir.str() + "/b");
+  writeFile(dir.str() + "/a/X.shader", tutorial);
+  writeFile(dir.str() + "/b/X.shader", tutorial);
+  const std::string out = dir.str() + "/out";
+  const auto r = runPrism({"compile", dir.str() + "/a/X.shader", dir.str() + "/b/X.shader", "-o", out, "--no-cache",
+                           "-I", std::string(sourceDir()) + "/examples/tutorial"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(r.err, dir.str() + "/b/X.shader: error: writes the same " + out + "/X.manifest.json as " + dir.str() +
+                       "/a/X.shader; compile them into different output folders\n");
+  EXPECT_FALSE(std::filesystem::exists(out + "/X.manifest.json"));
 }
 
 }  // namespace
