@@ -1,7 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(prism_test_support STATIC support/run_command.cpp support/example_scenes.cpp support/json_mutations.cpp)
+add_library(prism_test_support STATIC support/run_command.cpp support/example_scenes.cpp support/json_mutations.cpp
+  support/unity_corpus.cpp)
 target_include_directories(prism_test_support PUBLIC support)
 target_compile_definitions(prism_test_support PUBLIC
   PRISM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -109,3 +110,9 @@ gtest_discover_tests(prism_stability_tests TEST_PREFIX "stability." DISCOVERY_TI
 # The module graph of docs/ARCHITECTURE.md, checked on every #include.
 add_test(NAME architecture.module_graph
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/architecture/module_graph_test.sh ${PROJECT_SOURCE_DIR})
+
+# Unity's own include files and built-in shaders (../shared/unity, or
+# $PRISM_UNITY_SHADERS); every test skips when the corpus is absent.
+add_executable(prism_corpus_tests corpus/unity_includes_test.cpp)
+target_link_libraries(prism_corpus_tests PRIVATE prism_scene prism_test_support GTest::gtest_main)
+gtest_discover_tests(prism_corpus_tests TEST_PREFIX "corpus." DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)

@@ -1,0 +1,91 @@
+// The tutorial shader (Catlike Coding, "Rendering 5: Multiple Lights") compiled
+// against Unity's own include files, unmodified, draws every example scene as
+// its build against Prism's bundled library does: each channel within 1/255 on
+// at least 99.9% of the pixels. For Unity 5.4 (the tutorial's version, the
+// default profile) and for Unity 2022.3 (--unity-version 2022.3 with that
+// version's include files). Skipped when the corpus (../shared/unity) is absent.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "example_scenes.h"
+#include "run_command.h"
+#include "unity_corpus.h"
+#include "prism/scene/image_compare.h"
+#include "prism/scene/png.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct UnityBuild {
+  const char* name;          // test name suffix
+  const char* version;       // --unity-version
+  const char* includeFolder; // below the corpus folder
+};
+
+void PrintTo(const UnityBuild& build, std::ostream* os) { *os << "--unity-version " << build.version; }
+
+const UnityBuild kBuilds[] = {
+    {"Unity54", "5.4", "builtin_shaders-5.4.6f3/CGIncludes"},
+    {"Unity2022_3", "2022.3", "builtin_shaders-2022.3.62f1/CGIncludes"},
+};
+
+std::string tempPng(const std::string& tag) {
+  return (fs::temp_directory_path() / ("prism-unity-" + tag + "-" + std::to_string(getpid()) + ".png")).string();
+}
+
+// Renders SCENE with ARGS added; the image, or a failure naming the output.
+std::optional<prism::scene::Image> render(const std::string& scene, std::vector<std::string> extra, const std::string& tag) {
+  const std::string out = tempPng(tag);
+  std::vector<std::string> args = {"render", scene, "-o", out, "--json"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const auto r = prism::test::runPrism(args);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  if (r.exitCode != 0) return std::nullopt;
+  const nlohmann::json stats = nlohmann::json::parse(r.out);
+  EXPECT_EQ(stats["validationMessages"], nlohmann::json::array()) << "validation errors with " << tag;
+  prism::DiagnosticList diagnostics;
+  auto image = prism::scene::loadPng(out, diagnostics);
+  fs::remove(out);
+  EXPECT_TRUE(image) << tag;
+  return image;
+}
+
+class UnityIncludes : public testing::TestWithParam<std::tuple<std::string, UnityBuild>> {};
+
+TEST_P(UnityIncludes, RenderLikeTheBundledLibrary) {
+  const auto corpus = prism::test::unityCorpus();
+  if (!corpus) GTEST_SKIP() << prism::test::unityCorpusMissing();
+  const auto& [scene, build] = GetParam();
+  const auto bundled = render(scene, {}, "bundled");
+  const auto unity = render(scene, {"--unity-version", build.version, "-I", *corpus + "/" + build.includeFolder}, build.name);
+  ASSERT_TRUE(bundled && unity);
+  const prism::scene::ImageComparison c = prism::scene::compareImages(*unity, *bundled, 1.5 / 255, 0);
+  ASSERT_TRUE(c.sameSize);
+  EXPECT_LE(c.mismatched * 1000, c.pixels) << c.mismatched << " of " << c.pixels << " pixels differ by more than 1/255; max "
+                                           << c.maxError * 255 << "/255";
+}
+
+std::string testName(const testing::TestParamInfo<std::tuple<std::string, UnityBuild>>& info) {
+  const std::string scene = prism::test::sceneTestName({std::get<0>(info.param), info.index});
+  return scene + "_" + std::get<1>(info.param).name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, UnityIncludes,
+                         testing::Combine(testing::ValuesIn(prism::test::exampleScenes(".expected.png")), testing::ValuesIn(kBuilds)),
+                         testName);
+
+// prism validate judges the Unity build by the CPU reference, as it does the bundled one.
+TEST(UnityIncludesValidate, TutorialShaderAgainstUnity54Includes) {
+  const auto corpus = prism::test::unityCorpus();
+  if (!corpus) GTEST_SKIP() << prism::test::unityCorpusMissing();
+  const auto r = prism::test::runPrism({"validate", "examples/tutorial/My First Lighting Shader.shader", "-I",
+                                        *corpus + "/builtin_shaders-5.4.6f3/CGIncludes", "--json"});
+  EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
+}
+
+}  // namespace
