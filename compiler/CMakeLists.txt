@@ -17,6 +17,7 @@ prism_library(compiler
     src/source_files.cpp
     src/program_pragmas.cpp
     src/glslang_frontend.cpp
+    src/optional_declarations.cpp
     src/spirv_tools.cpp
     src/reflection.cpp
     src/compile_cache.cpp

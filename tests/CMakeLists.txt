@@ -31,6 +31,7 @@ add_executable(prism_unit_tests
   unit/content_hash_test.cpp
   unit/compile_test.cpp
   unit/compile_steps_test.cpp
+  unit/optional_declarations_test.cpp
   unit/depfile_test.cpp
   unit/embed_test.cpp
   unit/embedded_build_test.cpp

@@ -1,5 +1,6 @@
 #include "prism/compiler/pipeline/preprocess_stages.h"
 
+#include "prism/compiler/optional_declarations.h"
 #include "prism/compiler/parallel.h"
 #include "prism/compiler/pipeline/reported_once.h"
 
@@ -15,6 +16,7 @@ std::vector<std::optional<std::string>> preprocessStages(const PreprocessInputs&
     const StageSource source{job.key.stage, program.entryPoint(job.key.stage), program.text, job.preamble,
                              inputs.path};
     preprocessed[i] = preprocessStage(source, inputs.includes, files, problems[i]);
+    if (preprocessed[i]) *preprocessed[i] = dropUnreachedOptionalDeclarations(*preprocessed[i], source.entryPoint);
   });
   ReportedOnce reported;
   for (size_t i = 0; i < inputs.jobs.size(); ++i) {
