@@ -118,4 +118,30 @@
 #define UNITY_LIGHT_ATTENUATION(destName, input, worldPos) \
 	fixed destName = PrismLightAttenuation(worldPos) * (fixed)SHADOW_ATTENUATION(input);
 
+// Shadow macros of Unity 2017+ (no shadows: nothing to carry, fully lit).
+#define UNITY_SHADOW_COORDS(idx1)
+#define UNITY_TRANSFER_SHADOW(a, coord)
+#define UNITY_SHADOW_ATTENUATION(a, worldPos) 1.0
+
+// ---------------------------------------------------------------------------
+// The Unity 4/5 interface: LIGHTING_COORDS(idx1, idx2) declares what the
+// fragment needs, TRANSFER_VERTEX_TO_FRAGMENT(o) fills it from the vertex 'v'
+// in scope, LIGHT_ATTENUATION(i) evaluates it. The light types that attenuate
+// carry the world position (interpolating it is exact: it is affine) and
+// attenuate exactly as UNITY_LIGHT_ATTENUATION; a directional light carries
+// nothing, so no vertex output goes unread.
+// ---------------------------------------------------------------------------
+#if defined(POINT) || defined(POINT_COOKIE) || defined(SPOT) || defined(DIRECTIONAL_COOKIE)
+	#define LIGHTING_COORDS(idx1, idx2) float3 _LightCoord : TEXCOORD##idx1; SHADOW_COORDS(idx2)
+	#define TRANSFER_VERTEX_TO_FRAGMENT(a) \
+		a._LightCoord = mul(unity_ObjectToWorld, float4(v.vertex.xyz, 1.0)).xyz; TRANSFER_SHADOW(a)
+	#define LIGHT_ATTENUATION(a) (PrismLightAttenuation(a._LightCoord) * SHADOW_ATTENUATION(a))
+#else
+	#define LIGHTING_COORDS(idx1, idx2) SHADOW_COORDS(idx2)
+	#define TRANSFER_VERTEX_TO_FRAGMENT(a) TRANSFER_SHADOW(a)
+	#define LIGHT_ATTENUATION(a) SHADOW_ATTENUATION(a)
+#endif
+#define UNITY_LIGHTING_COORDS(idx1, idx2) LIGHTING_COORDS(idx1, idx2)
+#define UNITY_TRANSFER_LIGHTING(a, coord) TRANSFER_VERTEX_TO_FRAGMENT(a)
+
 #endif // AUTOLIGHT_INCLUDED

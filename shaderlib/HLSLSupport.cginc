@@ -52,4 +52,65 @@
 // Zero-fill a struct before writing only some of its members.
 #define UNITY_INITIALIZE_OUTPUT(type, name) name = (type)0;
 
+// ---------------------------------------------------------------------------
+// What a Unity 5.x shader expects of its platform. Prism draws with Vulkan:
+// texture row 0 is the top of the image, clip depth runs 0 (near) .. w (far).
+// ---------------------------------------------------------------------------
+#define UNITY_UV_STARTS_AT_TOP 1
+#define UNITY_NEAR_CLIP_VALUE  (0.0)
+#define UNITY_VPOS_TYPE        float4
+#define UNITY_POSITION(pos)    float4 pos : SV_POSITION
+
+// Flow-control hints, as glslang's HLSL front end spells them.
+#define UNITY_BRANCH  [branch]
+#define UNITY_FLATTEN [flatten]
+#define UNITY_UNROLL  [unroll]
+#define UNITY_LOOP    [loop]
+
+// Constant buffers: named blocks the runtime fills by member name.
+#define CBUFFER_START(name) cbuffer name {
+#define CBUFFER_END };
+
+// ---------------------------------------------------------------------------
+// Textures. Every texture is a combined image sampler (the runtime binds one
+// sampler per texture), so the "separate sampler" forms of Unity's macros
+// sample the texture with its own sampler. Precision suffixes change nothing:
+// glslang samples at full precision.
+// ---------------------------------------------------------------------------
+#define sampler2D_float   sampler2D
+#define sampler2D_half    sampler2D
+#define samplerCUBE_float samplerCUBE
+#define samplerCUBE_half  samplerCUBE
+
+#define UNITY_DECLARE_TEX2D(tex)                          sampler2D tex
+#define UNITY_DECLARE_TEX2D_NOSAMPLER(tex)                sampler2D tex
+#define UNITY_SAMPLE_TEX2D(tex, coord)                    tex2D(tex, coord)
+#define UNITY_SAMPLE_TEX2D_SAMPLER(tex, samplertex, coord) tex2D(tex, coord)
+#define UNITY_DECLARE_TEXCUBE(tex)                        samplerCUBE tex
+#define UNITY_DECLARE_TEXCUBE_NOSAMPLER(tex)              samplerCUBE tex
+#define UNITY_SAMPLE_TEXCUBE(tex, coord)                  texCUBE(tex, coord)
+#define UNITY_SAMPLE_TEXCUBE_LOD(tex, coord, lod)         texCUBElod(tex, float4((coord), (lod)))
+#define UNITY_SAMPLE_TEXCUBE_SAMPLER(tex, samplertex, coord) texCUBE(tex, coord)
+#define UNITY_SAMPLE_TEXCUBE_SAMPLER_LOD(tex, samplertex, coord, lod) texCUBElod(tex, float4((coord), (lod)))
+#define UNITY_PASS_TEXCUBE(tex)                           tex
+#define UNITY_PASS_TEXCUBE_SAMPLER(tex, samplertex)       tex
+#define UNITY_ARGS_TEXCUBE(tex)                           samplerCUBE tex
+
+// Depth textures hold the raw depth-buffer value in .r.
+#define UNITY_DECLARE_DEPTH_TEXTURE(tex)      sampler2D_float tex
+#define SAMPLE_DEPTH_TEXTURE(tex, uv)         (tex2D(tex, uv).r)
+#define SAMPLE_DEPTH_TEXTURE_PROJ(tex, uv)    (tex2Dproj(tex, uv).r)
+#define SAMPLE_DEPTH_TEXTURE_LOD(tex, uv)     (tex2Dlod(tex, uv).r)
+#define SAMPLE_RAW_DEPTH_TEXTURE(tex, uv)     (tex2D(tex, uv))
+
+// Projective lookups take the float4 as it is.
+#define UNITY_PROJ_COORD(a) (a)
+
+// Shadow maps hold depth in .r; a point is lit where its depth (coord.z) is
+// not behind the stored one (depth grows away from the light).
+#define UNITY_DECLARE_SHADOWMAP(tex) sampler2D_float tex
+#define UNITY_SAMPLE_SHADOW(tex, coord) ((coord).z <= tex2D(tex, (coord).xy).r ? 1.0 : 0.0)
+#define UNITY_SAMPLE_SHADOW_PROJ(tex, coord) \
+	((coord).z / (coord).w <= tex2D(tex, (coord).xy / (coord).w).r ? 1.0 : 0.0)
+
 #endif // HLSL_SUPPORT_INCLUDED

@@ -26,4 +26,15 @@ struct UnityIndirect {
 	half3 specular;
 };
 
+// Everything that lights a point: the direct light and the indirect part.
+struct UnityGI {
+	UnityLight light;
+	UnityIndirect indirect;
+};
+
+#pragma prism_optional_begin
+// The specular colour of the legacy Lambert/BlinnPhong model (a material property).
+float4 _SpecColor;
+#pragma prism_optional_end
+
 #endif // UNITY_LIGHTING_COMMON_INCLUDED

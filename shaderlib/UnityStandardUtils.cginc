@@ -27,4 +27,18 @@ float3 DiffuseAndSpecularFromMetallic (
 	return albedo * oneMinusReflectivity;
 }
 
+// A tangent-space normal from a normal-map texel, its xy scaled by bumpScale
+// (z rebuilt for unit length; with UNITY_NO_DXT5nm the texel is plain RGB).
+half3 UnpackScaleNormal (half4 packednormal, half bumpScale) {
+	#if defined(UNITY_NO_DXT5nm)
+		float3 normal = (float3)packednormal.xyz * 2.0 - 1.0;
+		normal.xy *= (float)bumpScale;
+	#else
+		float3 normal = (float3)UnpackNormalmapRGorAG(packednormal);
+		normal.xy *= (float)bumpScale;
+		normal.z = sqrt(1.0 - saturate(dot(normal.xy, normal.xy)));
+	#endif
+	return (half3)normal;
+}
+
 #endif // UNITY_STANDARD_UTILS_INCLUDED
