@@ -107,6 +107,13 @@ target_link_libraries(prism_stability_tests PRIVATE prism_compiler prism_runtime
 gtest_discover_tests(prism_stability_tests TEST_PREFIX "stability." DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS stability)
 
+# The bundled shader library's Unity 5.x API: fixtures, a render of its
+# formulas, and Unity 5.4's built-in shaders against it (skipped without ../shared/unity).
+add_executable(prism_shaderlib_tests shaderlib/shaderlib_test.cpp)
+target_link_libraries(prism_shaderlib_tests PRIVATE prism_compiler prism_runtime prism_test_support GTest::gtest_main prism_warnings)
+gtest_discover_tests(prism_shaderlib_tests TEST_PREFIX "shaderlib." DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS shaderlib)
+
 # The module graph of docs/ARCHITECTURE.md, checked on every #include.
 add_test(NAME architecture.module_graph
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/architecture/module_graph_test.sh ${PROJECT_SOURCE_DIR})
