@@ -25,6 +25,7 @@ TEST(Depfile, CompileWritesEveryFileReadOnAFullAndANoOpBuild) {
   const std::string src = sourceDir();
   const std::string expected = work.str() + "/out\\ dir/includes.manifest.json: \\\n  " + src +
                                "/shaderlib/HLSLSupport.cginc \\\n  " + src + "/shaderlib/UnityCG.cginc \\\n  " + src +
+                               "/shaderlib/UnityInstancing.cginc \\\n  " + src +
                                "/shaderlib/UnityShaderVariables.cginc \\\n  " + src +
                                "/tests/fixtures/compile/extra/from-include-dir.cginc \\\n  " + src +
                                "/tests/fixtures/compile/includes.shader \\\n  " + src +
