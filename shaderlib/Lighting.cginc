@@ -24,8 +24,9 @@ struct SurfaceOutput {
 #pragma prism_optional_begin
 
 // Diffuse: albedo · light · max(0, n·l).
+// (Computed in float: glslang converts to and from half only when told.)
 fixed4 UnityLambertLight (SurfaceOutput s, UnityLight light) {
-	fixed diff = max(0, dot(s.Normal, light.dir));
+	fixed diff = (fixed)max(0.0, dot((float3)s.Normal, (float3)light.dir));
 	fixed4 c;
 	c.rgb = s.Albedo * light.color * diff;
 	c.a = s.Alpha;
@@ -39,18 +40,19 @@ fixed4 LightingLambert (SurfaceOutput s, UnityGI gi) {
 }
 
 void LightingLambert_GI (SurfaceOutput s, UnityGIInput data, inout UnityGI gi) {
-	gi = UnityGlobalIllumination(data, 1.0, s.Normal);
+	gi = UnityGlobalIllumination(data, (half)1.0, s.Normal);
 }
 
 // Diffuse plus specular pow(max(0, n·h), 128 Specular) · Gloss · _SpecColor,
 // h the unit half vector of the light and view directions.
 fixed4 UnityBlinnPhongLight (SurfaceOutput s, half3 viewDir, UnityLight light) {
-	half3 h = normalize(light.dir + viewDir);
-	fixed diff = max(0, dot(s.Normal, light.dir));
-	float nh = max(0, dot(s.Normal, h));
-	float spec = pow(nh, s.Specular * 128.0) * s.Gloss;
+	float3 n = (float3)s.Normal;
+	float3 h = normalize((float3)light.dir + (float3)viewDir);
+	float diff = max(0.0, dot(n, (float3)light.dir));
+	float nh = max(0.0, dot(n, h));
+	float spec = pow(nh, (float)s.Specular * 128.0) * (float)s.Gloss;
 	fixed4 c;
-	c.rgb = s.Albedo * light.color * diff + light.color * _SpecColor.rgb * spec;
+	c.rgb = (fixed3)((float3)s.Albedo * (float3)light.color * diff + (float3)light.color * _SpecColor.rgb * spec);
 	c.a = s.Alpha;
 	return c;
 }
@@ -64,20 +66,20 @@ fixed4 LightingBlinnPhong (SurfaceOutput s, half3 viewDir, UnityGI gi) {
 // The Unity 4 forms: a unit direction towards the light and its attenuation.
 fixed4 LightingBlinnPhong (SurfaceOutput s, half3 lightDir, half3 viewDir, half atten) {
 	UnityLight light;
-	light.color = _LightColor0.rgb * atten;
+	light.color = (half3)(_LightColor0.rgb * (float)atten);
 	light.dir = lightDir;
-	light.ndotl = max(0, dot(s.Normal, lightDir));
+	light.ndotl = (half)max(0.0, dot((float3)s.Normal, (float3)lightDir));
 	return UnityBlinnPhongLight(s, viewDir, light);
 }
 void LightingBlinnPhong_GI (SurfaceOutput s, UnityGIInput data, inout UnityGI gi) {
-	gi = UnityGlobalIllumination(data, 1.0, s.Normal);
+	gi = UnityGlobalIllumination(data, (half)1.0, s.Normal);
 }
 
 fixed4 LightingLambert (SurfaceOutput s, half3 lightDir, half atten) {
 	UnityLight light;
-	light.color = _LightColor0.rgb * atten;
+	light.color = (half3)(_LightColor0.rgb * (float)atten);
 	light.dir = lightDir;
-	light.ndotl = max(0, dot(s.Normal, lightDir));
+	light.ndotl = (half)max(0.0, dot((float3)s.Normal, (float3)lightDir));
 	return UnityLambertLight(s, light);
 }
 

@@ -528,6 +528,26 @@ float PrismFogFactor (float coord) {
 	return saturate(factor);
 }
 
+// The colour towards the fog colour by factor f (1 = no fog), in the
+// precision of the colour (half builds need the conversions spelled out).
+float3 PrismFogBlend (float3 col, float3 fogCol, float f) {
+	return lerp(fogCol, col, saturate(f));
+}
+
+#if defined(PRISM_HALF_PRECISION)
+half3 PrismFogBlend (half3 col, half3 fogCol, float f) {
+	return (half3)lerp((float3)fogCol, (float3)col, saturate(f));
+}
+
+half3 PrismFogBlend (half3 col, float3 fogCol, float f) {
+	return (half3)lerp(fogCol, (float3)col, saturate(f));
+}
+
+float3 PrismFogBlend (float3 col, half3 fogCol, float f) {
+	return lerp((float3)fogCol, col, saturate(f));
+}
+#endif
+
 #pragma prism_optional_end
 
 #if defined(FOG_LINEAR) || defined(FOG_EXP) || defined(FOG_EXP2)
@@ -536,8 +556,8 @@ float PrismFogFactor (float coord) {
 	#define UNITY_FOG_COORDS_PACKED(idx, vectype) vectype fogCoord : TEXCOORD##idx;
 	#define UNITY_TRANSFER_FOG(o, outpos) o.fogCoord = UNITY_Z_0_FAR_FROM_CLIPSPACE((outpos).z)
 	#define UNITY_CALC_FOG_FACTOR(coord) float unityFogFactor = PrismFogFactor(coord)
-	#define UNITY_FOG_LERP_COLOR(col, fogCol, fogFac) col.rgb = lerp((fogCol).rgb, (col).rgb, saturate(fogFac))
-	#define UNITY_APPLY_FOG_COLOR(coord, col, fogCol) col.rgb = lerp((fogCol).rgb, (col).rgb, PrismFogFactor(coord))
+	#define UNITY_FOG_LERP_COLOR(col, fogCol, fogFac) col.rgb = PrismFogBlend((col).rgb, (fogCol).rgb, (fogFac))
+	#define UNITY_APPLY_FOG_COLOR(coord, col, fogCol) col.rgb = PrismFogBlend((col).rgb, (fogCol).rgb, PrismFogFactor(coord))
 #else
 	#define UNITY_FOG_COORDS(idx)
 	#define UNITY_FOG_COORDS_PACKED(idx, vectype)

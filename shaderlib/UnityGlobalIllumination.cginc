@@ -40,9 +40,10 @@ struct Unity_GlossyEnvironmentData {
 
 // The SH ambient for a unit world normal, clamped at 0, in the active
 // colour space; ambient is added as it is (the per-vertex part).
+// (Computed in float: glslang converts to and from half only when told.)
 half3 ShadeSHPerPixel (half3 normal, half3 ambient, float3 worldPos) {
-	half3 sh = max(half3(0, 0, 0), ShadeSH9(half4(normal, 1.0)));
-	return ambient + sh;
+	float3 sh = max(0.0, ShadeSH9(float4((float3)normal, 1.0)));
+	return (half3)((float3)ambient + sh);
 }
 
 // The SH ambient evaluated per vertex: the ambient the vertex passes on.
@@ -68,9 +69,9 @@ float3 BoxProjectedCubemapDirection (float3 direction, float3 worldPos, float4 c
 // The probe's radiance along glossIn.reflUVW, from the mip level that
 // matches the roughness: mip = r (1.7 - 0.7 r) UNITY_SPECCUBE_LOD_STEPS.
 half3 Unity_GlossyEnvironment (UNITY_ARGS_TEXCUBE(tex), half4 hdr, Unity_GlossyEnvironmentData glossIn) {
-	half perceptualRoughness = glossIn.roughness * (1.7 - 0.7 * glossIn.roughness);
-	half mip = perceptualRoughness * UNITY_SPECCUBE_LOD_STEPS;
-	half4 rgbm = UNITY_SAMPLE_TEXCUBE_LOD(tex, glossIn.reflUVW, mip);
+	float roughness = (float)glossIn.roughness;
+	float mip = roughness * (1.7 - 0.7 * roughness) * UNITY_SPECCUBE_LOD_STEPS;
+	half4 rgbm = (half4)texCUBElod(tex, float4((float3)glossIn.reflUVW, mip));
 	return DecodeHDR(rgbm, hdr);
 }
 
@@ -79,10 +80,10 @@ UnityGI UnityGI_Base (UnityGIInput data, half occlusion, half3 normalWorld) {
 	UnityGI gi;
 	gi.light = data.light;
 	gi.light.color = data.light.color * data.atten;
-	gi.indirect.diffuse = half3(0, 0, 0);
-	gi.indirect.specular = half3(0, 0, 0);
+	gi.indirect.diffuse = (half3)float3(0.0, 0.0, 0.0);
+	gi.indirect.specular = (half3)float3(0.0, 0.0, 0.0);
 	#if defined(LIGHTMAP_ON)
-		gi.indirect.diffuse = DecodeLightmap(tex2D(unity_Lightmap, data.lightmapUV.xy));
+		gi.indirect.diffuse = DecodeLightmap((fixed4)tex2D(unity_Lightmap, data.lightmapUV.xy));
 	#else
 		gi.indirect.diffuse = ShadeSHPerPixel(normalWorld, data.ambient, data.worldPos);
 	#endif
@@ -94,10 +95,10 @@ UnityGI UnityGI_Base (UnityGIInput data, half occlusion, half3 normalWorld) {
 // times occlusion.
 half3 UnityGI_IndirectSpecular (UnityGIInput data, half occlusion, Unity_GlossyEnvironmentData glossIn) {
 	#if defined(UNITY_SPECCUBE_BOX_PROJECTION)
-		glossIn.reflUVW = BoxProjectedCubemapDirection(glossIn.reflUVW, data.worldPos,
+		glossIn.reflUVW = (half3)BoxProjectedCubemapDirection((float3)glossIn.reflUVW, data.worldPos,
 			data.probePosition[0], data.boxMin[0], data.boxMax[0]);
 	#endif
-	half3 specular = Unity_GlossyEnvironment(UNITY_PASS_TEXCUBE(unity_SpecCube0), data.probeHDR[0], glossIn);
+	half3 specular = Unity_GlossyEnvironment(UNITY_PASS_TEXCUBE(unity_SpecCube0), (half4)data.probeHDR[0], glossIn);
 	return specular * occlusion;
 }
 

@@ -31,7 +31,7 @@ float UnityComputeShadowFadeDistance (float3 worldPos, float z) {
 
 // 0 = shadow at full strength .. 1 = faded out.
 half UnityComputeShadowFade (float fadeDistance) {
-	return saturate(fadeDistance * _LightShadowData.z + _LightShadowData.w);
+	return (half)saturate(fadeDistance * _LightShadowData.z + _LightShadowData.w);
 }
 
 #pragma prism_optional_end
