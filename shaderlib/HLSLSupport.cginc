@@ -86,6 +86,8 @@
 #define UNITY_DECLARE_TEX2D_NOSAMPLER(tex)                sampler2D tex
 #define UNITY_SAMPLE_TEX2D(tex, coord)                    tex2D(tex, coord)
 #define UNITY_SAMPLE_TEX2D_SAMPLER(tex, samplertex, coord) tex2D(tex, coord)
+#define UNITY_SAMPLE_TEX2D_LOD(tex, coord, lod)           tex2Dlod(tex, float4((coord), 0.0, (lod)))
+#define UNITY_SAMPLE_TEX2D_SAMPLER_LOD(tex, samplertex, coord, lod) tex2Dlod(tex, float4((coord), 0.0, (lod)))
 #define UNITY_DECLARE_TEXCUBE(tex)                        samplerCUBE tex
 #define UNITY_DECLARE_TEXCUBE_NOSAMPLER(tex)              samplerCUBE tex
 #define UNITY_SAMPLE_TEXCUBE(tex, coord)                  texCUBE(tex, coord)
