@@ -147,4 +147,10 @@ float4 unity_DynamicLightmapST;
 #define UNITY_MATRIX_IT_MV glstate_matrix_invtrans_modelview0
 #define UNITY_LIGHTMODEL_AMBIENT (glstate_lightmodel_ambient * 2)
 
+// Texture matrices of the fixed-function pipeline: always the identity.
+#define UNITY_MATRIX_TEXTURE0 float4x4(1, 0, 0, 0,  0, 1, 0, 0,  0, 0, 1, 0,  0, 0, 0, 1)
+#define UNITY_MATRIX_TEXTURE1 UNITY_MATRIX_TEXTURE0
+#define UNITY_MATRIX_TEXTURE2 UNITY_MATRIX_TEXTURE0
+#define UNITY_MATRIX_TEXTURE3 UNITY_MATRIX_TEXTURE0
+
 #endif // UNITY_SHADER_VARIABLES_INCLUDED
