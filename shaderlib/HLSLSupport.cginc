@@ -56,8 +56,13 @@
 // What a Unity 5.x shader expects of its platform. Prism draws with Vulkan:
 // texture row 0 is the top of the image, clip depth runs 0 (near) .. w (far).
 // ---------------------------------------------------------------------------
-#define UNITY_UV_STARTS_AT_TOP 1
-#define UNITY_NEAR_CLIP_VALUE  (0.0)
+// (Kept when a compiler profile or -D already defines them.)
+#if !defined(UNITY_UV_STARTS_AT_TOP)
+	#define UNITY_UV_STARTS_AT_TOP 1
+#endif
+#if !defined(UNITY_NEAR_CLIP_VALUE)
+	#define UNITY_NEAR_CLIP_VALUE (0.0)
+#endif
 #define UNITY_VPOS_TYPE        float4
 #define UNITY_POSITION(pos)    float4 pos : SV_POSITION
 
