@@ -44,6 +44,7 @@ add_executable(prism_unit_tests
   unit/uniform_writer_test.cpp
   unit/reference_test.cpp
   unit/validation_report_test.cpp
+  unit/unity_compat_test.cpp
 )
 target_link_libraries(prism_unit_tests PRIVATE prism_cli prism_runtime prism_reference prism_test_support GTest::gtest_main prism_warnings)
 gtest_discover_tests(prism_unit_tests DISCOVERY_TIMEOUT 60)

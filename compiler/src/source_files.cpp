@@ -41,7 +41,8 @@ std::shared_ptr<const std::string> SourceFileCache::read(const std::string& path
   if (in) {
     std::ostringstream buffer;
     buffer << in.rdbuf();
-    text = std::make_shared<const std::string>(buffer.str());
+    // Without a byte-order mark, which glslang's preprocessor would take for text.
+    text = std::make_shared<const std::string>(withoutByteOrderMark(buffer.str()));
   }
   std::lock_guard<std::mutex> lock(mutex_);
   return files_.emplace(path, text).first->second;

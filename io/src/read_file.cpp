@@ -53,4 +53,9 @@ std::optional<std::string> readSourceFile(const std::string& path, DiagnosticLis
   return text;
 }
 
+std::string_view withoutByteOrderMark(std::string_view text) {
+  constexpr std::string_view kMark = "\xEF\xBB\xBF";
+  return text.substr(0, kMark.size()) == kMark ? text.substr(kMark.size()) : text;
+}
+
 }  // namespace prism

@@ -99,6 +99,7 @@ PipelineState resolveState(const manifest::RenderState& state, const ResolvedMat
   out.zWrite = resolved(state.zWrite, material, manifest::OnOff::On) == manifest::OnOff::On;
   out.zTest = resolved(state.zTest, material, manifest::CompareFunction::LEqual);
   out.cull = resolved(state.cull, material, manifest::CullMode::Back);
+  out.alphaToMask = resolved(state.alphaToMask, material, manifest::TrueFalse::False) == manifest::TrueFalse::True;
   if (state.colorMask) out.colorMask = resolved(state.colorMask->mask, material);
   return out;
 }

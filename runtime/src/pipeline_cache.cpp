@@ -88,6 +88,7 @@ VkPipeline PipelineCache::pipeline(ProgramPipelines& program, const PipelineStat
   raster.lineWidth = 1;
   VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
   multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+  multisample.alphaToCoverageEnable = s.alphaToMask ? VK_TRUE : VK_FALSE;
   VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
   depth.depthTestEnable = VK_TRUE;
   depth.depthWriteEnable = s.zWrite ? VK_TRUE : VK_FALSE;

@@ -33,6 +33,7 @@ PipelineKey::PipelineKey(const PipelineState& s, bool mirrored, const TargetShap
       .put(static_cast<uint64_t>(s.zTest), 4)
       .put(static_cast<uint64_t>(s.cull), 2)
       .put(s.colorMask.bits, 4)
+      .put(s.alphaToMask, 1)
       .put(mirrored, 1);
   state_ = state.bits();
   target_ = BitPacker().put(static_cast<uint64_t>(target.format), 8).put(target.width, 28).put(target.height, 28).bits();

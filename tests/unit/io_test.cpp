@@ -37,6 +37,14 @@ TEST(ReadFile, ReadsARegularFileWhole) {
   EXPECT_TRUE(diagnostics.empty());
 }
 
+// Unity's 5.4 built-in shaders (GIDebug/*.shader, CubeBlur.shader) start with one.
+TEST(ReadFile, AByteOrderMarkIsDroppedOnlyAtTheStart) {
+  EXPECT_EQ(withoutByteOrderMark("\xEF\xBB\xBFShader"), "Shader");
+  EXPECT_EQ(withoutByteOrderMark("Shader\xEF\xBB\xBF"), "Shader\xEF\xBB\xBF");
+  EXPECT_EQ(withoutByteOrderMark("\xEF\xBB"), "\xEF\xBB");
+  EXPECT_EQ(withoutByteOrderMark(""), "");
+}
+
 TEST(ReadFile, RefusesWhatIsNotARegularFile) {
   test::TempDir dir;
   EXPECT_EQ(readError(dir.str() + "/missing.scene.json"), "cannot open file");

@@ -138,7 +138,31 @@ TEST(Parser, RenderStateForms) {
   ASSERT_EQ(s.stencil->entries.size(), 4u);
   EXPECT_EQ(s.stencil->entries[0].first, "Ref");
   EXPECT_TRUE(std::get<manifest::StateValue<int>>(s.stencil->entries[0].second).fromProperty());
-  EXPECT_EQ(s.alphaToMask->value, manifest::OnOff::On);
+  EXPECT_EQ(s.alphaToMask->value, manifest::TrueFalse::True);
+}
+
+// Unity 5.4's AlphaTest-VertexLit.shader writes `AlphaToMask True`.
+TEST(Parser, AlphaToMaskTakesTrueFalseAndOnOff) {
+  const Shader shader = parseClean(R"(Shader "A" { SubShader {
+    Pass { AlphaToMask True }
+    Pass { AlphaToMask False }
+    Pass { AlphaToMask Off }
+  } })");
+  const auto& passes = shader.subShaders[0].passes;
+  EXPECT_EQ(passes[0].state.alphaToMask->value, manifest::TrueFalse::True);
+  EXPECT_EQ(passes[1].state.alphaToMask->value, manifest::TrueFalse::False);
+  EXPECT_EQ(passes[2].state.alphaToMask->value, manifest::TrueFalse::False);
+}
+
+// The legacy rectangle texture type of Unity 4 is a 2D texture, as in Unity 5.
+TEST(Parser, RectPropertiesAre2DTextures) {
+  const Shader shader = parseClean(R"(Shader "A" {
+    Properties { _MainTex ("Base", RECT) = "white" {} _Other ("Other", Rect) = "black" {} }
+    SubShader { Pass { } } })");
+  ASSERT_EQ(shader.properties.size(), 2u);
+  EXPECT_EQ(shader.properties[0].type, manifest::PropertyType::Texture2D);
+  EXPECT_EQ(shader.properties[0].defaultTexture, "white");
+  EXPECT_EQ(shader.properties[1].type, manifest::PropertyType::Texture2D);
 }
 
 TEST(Parser, IncludeBlocksPrependToLaterProgramsOfTheirFamily) {

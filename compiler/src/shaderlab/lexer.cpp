@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "prism/io/read_file.h"
+
 namespace prism::shaderlab {
 namespace {
 
@@ -28,7 +30,7 @@ std::string_view programEndKeyword(std::string_view opening) {
 }  // namespace
 
 Lexer::Lexer(std::string_view source, std::string file, DiagnosticList& diagnostics)
-    : source_(source), file_(std::move(file)), diagnostics_(diagnostics) {
+    : source_(withoutByteOrderMark(source)), file_(std::move(file)), diagnostics_(diagnostics) {
   lineStarts_.push_back(0);
   for (size_t i = 0; i < source_.size(); ++i)
     if (source_[i] == '\n') lineStarts_.push_back(i + 1);

@@ -866,7 +866,8 @@ bool Parser::parseProperty(Property& property) {
   else if (equalsIgnoreCase(type, "Vector")) property.type = PropertyType::Vector;
   else if (equalsIgnoreCase(type, "Float")) property.type = PropertyType::Float;
   else if (equalsIgnoreCase(type, "Int") || equalsIgnoreCase(type, "Integer")) property.type = PropertyType::Int;
-  else if (equalsIgnoreCase(type, "2D")) property.type = PropertyType::Texture2D;
+  // RECT: the legacy rectangle texture, a 2D texture since Unity 5 (its 5.x built-in shaders still write it).
+  else if (equalsIgnoreCase(type, "2D") || equalsIgnoreCase(type, "RECT")) property.type = PropertyType::Texture2D;
   else if (equalsIgnoreCase(type, "2DArray")) property.type = PropertyType::Texture2DArray;
   else if (equalsIgnoreCase(type, "3D")) property.type = PropertyType::Texture3D;
   else if (equalsIgnoreCase(type, "Cube")) property.type = PropertyType::Cube;

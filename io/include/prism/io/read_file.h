@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "prism/diagnostics/diagnostic.h"
 
@@ -20,5 +21,10 @@ constexpr std::uintmax_t kDefaultReadLimit = std::uintmax_t{1} << 30;
 // "is larger than the limit of N bytes".
 std::optional<std::string> readSourceFile(const std::string& path, DiagnosticList& diagnostics,
                                           std::uintmax_t limit = kDefaultReadLimit);
+
+// `text` without the UTF-8 byte-order mark some editors put at the start of a
+// file (Unity accepts it in .shader and include files). Columns of the first
+// line then count from after the mark, as an editor shows them.
+std::string_view withoutByteOrderMark(std::string_view text);
 
 }  // namespace prism

@@ -42,9 +42,10 @@ enum class StencilOp : uint8_t {
   Keep = 0, Zero = 1, Replace = 2, IncrSat = 3, DecrSat = 4, Invert = 5, IncrWrap = 6, DecrWrap = 7
 };
 
-// ZWrite, AlphaToMask.
+// ZWrite.
 enum class OnOff : uint8_t { Off = 0, On = 1 };
-// ZClip, Conservative (which also take On / Off).
+// ZClip, Conservative and AlphaToMask (which also take On / Off: Unity's
+// documentation writes `AlphaToMask On`, its 5.4 built-in shaders `AlphaToMask True`).
 enum class TrueFalse : uint8_t { False = 0, True = 1 };
 
 // ColorWriteMask bits; 0 writes no channel. Named "0" or its channels in RGBA order.
@@ -151,9 +152,9 @@ std::optional<std::pair<const char*, StencilKeyKind>> stencilKey(std::string_vie
 struct RenderState {
   std::optional<BlendState> blend;
   std::optional<BlendOpState> blendOp;
-  std::optional<StateValue<OnOff>> zWrite, alphaToMask;
+  std::optional<StateValue<OnOff>> zWrite;
   std::optional<StateValue<CompareFunction>> zTest;
-  std::optional<StateValue<TrueFalse>> zClip, conservative;
+  std::optional<StateValue<TrueFalse>> zClip, conservative, alphaToMask;
   std::optional<StateValue<CullMode>> cull;
   std::optional<ColorMaskState> colorMask;
   std::optional<OffsetState> offset;

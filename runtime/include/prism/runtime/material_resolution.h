@@ -29,6 +29,7 @@ struct PipelineState {
   manifest::CompareFunction zTest = manifest::CompareFunction::LEqual;
   manifest::CullMode cull = manifest::CullMode::Back;
   manifest::ColorMask colorMask;
+  bool alphaToMask = false;  // alpha to coverage
 };
 
 struct ResolvedMaterial {
