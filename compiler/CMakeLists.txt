@@ -26,6 +26,7 @@ prism_library(compiler
     src/pipeline/parse_and_expand.cpp
     src/pipeline/pass_program.cpp
     src/pipeline/unity_defines.cpp
+    src/pipeline/glslang_compat.cpp
     src/pipeline/stage_jobs.cpp
     src/pipeline/preprocess_stages.cpp
     src/pipeline/reported_once.cpp

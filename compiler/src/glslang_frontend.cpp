@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "prism/compiler/pipeline/glslang_compat.h"
 #include "prism/compiler/program_pragmas.h"
 
 namespace prism {
@@ -153,8 +154,9 @@ void translateLog(const std::string& log, const std::string& fileName, SourceFil
     // A line beyond int (from a `#line` directive) is not worth an exception: clamp it.
     const long long parsedLine = std::strtoll(m[3].str().c_str(), nullptr, 10);
     const int lineNumber = static_cast<int>(std::min<long long>(parsedLine, std::numeric_limits<int>::max()));
-    const std::string token = m[4];
-    std::string message = m[5];
+    // Messages name a uniform, never the private copy glslang_compat.h gave it.
+    const std::string token = pipeline::uniformOfPrivateCopy(m[4]);
+    std::string message = pipeline::uniformOfPrivateCopy(m[5]);
     if (token == "#include" && includer) {
       const std::string marker = "header name: ";
       const size_t at = message.find(marker);

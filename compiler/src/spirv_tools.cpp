@@ -8,6 +8,16 @@ namespace {
 
 constexpr spv_target_env kTarget = SPV_ENV_VULKAN_1_0;
 
+// HLSL packs a cbuffer as D3D does (a float3 may follow a float in one
+// 16-byte register: Unity's UnityTerrain block has one at offset 196), which
+// is Vulkan's relaxed block layout: core in Vulkan 1.1, which the runtime
+// requires (VK_KHR_relaxed_block_layout before).
+spvtools::ValidatorOptions validatorOptions() {
+  spvtools::ValidatorOptions options;
+  options.SetRelaxBlockLayout(true);
+  return options;
+}
+
 std::optional<std::vector<uint32_t>> run(spvtools::Optimizer& optimizer, const std::vector<uint32_t>& spirv,
                                          const char* what, const SourceLocation& where, DiagnosticList& diagnostics) {
   std::string messages;
@@ -15,7 +25,9 @@ std::optional<std::vector<uint32_t>> run(spvtools::Optimizer& optimizer, const s
     if (level <= SPV_MSG_ERROR) messages += std::string(text) + "\n";
   });
   std::vector<uint32_t> out;
-  if (!optimizer.Run(spirv.data(), spirv.size(), &out) || !messages.empty()) {
+  spvtools::OptimizerOptions options;
+  options.set_validator_options(validatorOptions());
+  if (!optimizer.Run(spirv.data(), spirv.size(), &out, options) || !messages.empty()) {
     diagnostics.error(where, std::string(what) + " failed: " + (messages.empty() ? "unknown error" : messages));
     return std::nullopt;
   }
@@ -63,7 +75,7 @@ bool validateSpirv(const std::vector<uint32_t>& spirv, const SourceLocation& whe
   tools.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t&, const char* text) {
     messages += std::string(text) + "\n";
   });
-  if (tools.Validate(spirv)) return true;
+  if (tools.Validate(spirv.data(), spirv.size(), validatorOptions())) return true;
   if (!messages.empty() && messages.back() == '\n') messages.pop_back();
   diagnostics.error(where, "spirv-val rejected the SPIR-V: " + messages);
   return false;

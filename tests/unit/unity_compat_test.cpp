@@ -1,12 +1,17 @@
-// What Unity's code does that Prism did not take: a byte-order mark in any
-// file and AlphaToMask. Fixtures in tests/fixtures/unity-compat/.
+// What glslang 12.0 (Debian 12's) lacks and Unity's compilers accept, as
+// Prism supplies it (docs/UNITY.md, "What glslang 12.0 lacks"): a byte-order
+// mark in any file, l-value swizzles of 1-component vectors, DX9-style writes
+// to uniform globals, D3D's cbuffer packing (relaxed block layout) and
+// AlphaToMask. Fixtures in tests/fixtures/unity-compat/.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
 #include "prism/compiler/compile_pipeline.h"
+#include "prism/compiler/pipeline/glslang_compat.h"
 #include "prism/runtime/renderer.h"
 #include "prism/scene/scene.h"
 #include "prism/tools/compiling_shader_provider.h"
@@ -79,6 +84,97 @@ TEST(UnityCompat, ColumnsOnTheFirstLineCountFromAfterTheByteOrderMark) {
                        "defined>",
                        "byte-order-mark-error.cginc:1:22: error: 'return': type does not match, or is not convertible "
                        "to, the function's return type"});
+}
+
+// ---- 1-component vectors ------------------------------------------------------
+
+TEST(UnityCompat, OneComponentVectorsAreScalarsBeforeEveryProgram) {
+  EXPECT_EQ(pipeline::glslangCompatPreamble(),
+            "#define float1 float\n#define half1 half\n#define double1 double\n#define int1 int\n"
+            "#define uint1 uint\n#define bool1 bool\n#define min16float1 min16float\n"
+            "#define min10float1 min10float\n#define min16int1 min16int\n#define min12int1 min12int\n"
+            "#define min16uint1 min16uint\n");
+}
+
+TEST(UnityCompat, OneComponentVectorsTakeSwizzlesOnTheLeftOfAnAssignment) {
+  DiagnosticList diagnostics;
+  auto compiled = compileFixture("one-component-vectors.shader", diagnostics);
+  ASSERT_TRUE(compiled) << testing::PrintToString(messages(diagnostics));
+  EXPECT_EQ(messages(diagnostics), std::vector<std::string>{});
+  // The interpolators are scalars on both sides of the interface.
+  const manifest::Variant& variant = compiled->manifest.passes[0].variants[0];
+  const StageReflection& vertex = compiled->manifest.blobs.at(variant.vertexBlob).reflection;
+  ASSERT_EQ(vertex.outputs.size(), 2u);
+  EXPECT_EQ(vertex.outputs[0].semantic, "TEXCOORD0");
+  EXPECT_EQ(vertex.outputs[0].type, "float");
+  EXPECT_EQ(vertex.outputs[1].type, "float");
+}
+
+// ---- Writes to uniform globals ----------------------------------------------------
+
+TEST(PrivatizeAssignedUniforms, WrittenUniformGlobalsGetAPrivateCopyOnTheDeclarationsLine) {
+  const std::string in =
+      "#line 1 \"a.shader\"\n"
+      "uniform float4 _Color; float _Boost, _Steps[2] : register(c3);\n"
+      "static float _Static; const float _Const = 1; sampler2D _MainTex; Texture2D _T;\n"
+      "struct S { float _Boost; }; cbuffer B { float _InBlock; };\n"
+      "float4 f(float4 c) { _Boost = saturate(_Boost); _Steps[1] += 1; return c; }\n"
+      "float4 g(S s) { s._Boost = 2; if (_Color.x == 1) return _Color; _Color.rgb *= 2; ++_Static;\n"
+      "  return _Color * _Boost; }\n";
+  EXPECT_EQ(pipeline::privatizeAssignedUniforms(in),
+            "#line 1 \"a.shader\"\n"
+            "uniform float4 _Color; static float4 _Color_prism_private = _Color; float _Boost, _Steps[2] : "
+            "register(c3); static float _Boost_prism_private = _Boost; static float _Steps_prism_private[2] = _Steps;\n"
+            "static float _Static; const float _Const = 1; sampler2D _MainTex; Texture2D _T;\n"
+            "struct S { float _Boost; }; cbuffer B { float _InBlock; };\n"
+            "float4 f(float4 c) { _Boost_prism_private = saturate(_Boost_prism_private); _Steps_prism_private[1] += 1; "
+            "return c; }\n"
+            "float4 g(S s) { s._Boost = 2; if (_Color_prism_private.x == 1) return _Color_prism_private; "
+            "_Color_prism_private.rgb *= 2; ++_Static;\n"
+            "  return _Color_prism_private * _Boost_prism_private; }\n");
+}
+
+TEST(PrivatizeAssignedUniforms, TextThatOnlyReadsItsUniformsIsUnchanged) {
+  const std::string reads = "float u; float4 v : register(c1);\nfloat4 f(float x) { return u == x ? v : -v * u; }\n";
+  EXPECT_EQ(pipeline::privatizeAssignedUniforms(reads), reads);
+  // A copy's name the program already uses is left to glslang's error.
+  const std::string taken = "float u; float u_prism_private;\nvoid f() { u = 1; }\n";
+  EXPECT_EQ(pipeline::privatizeAssignedUniforms(taken), taken);
+}
+
+TEST(UnityCompat, AUniformAFunctionWritesStillReceivesTheMaterialsValue) {
+  DiagnosticList diagnostics;
+  auto compiled = compileFixture("uniform-write.shader", diagnostics);
+  ASSERT_TRUE(compiled) << testing::PrintToString(messages(diagnostics));
+  // Reflection names the uniform (the runtime fills it), never the private copy.
+  const manifest::Variant& variant = compiled->manifest.passes[0].variants[0];
+  const StageReflection& fragment = compiled->manifest.blobs.at(variant.fragmentBlob).reflection;
+  std::vector<std::string> members;
+  for (const UniformBuffer& buffer : fragment.uniformBuffers)
+    for (const BufferMember& member : buffer.members) members.push_back(buffer.name + "." + member.name);
+  EXPECT_NE(std::find(members.begin(), members.end(), "$Global._Boost"), members.end()) << testing::PrintToString(members);
+  EXPECT_NE(std::find(members.begin(), members.end(), "$Global._Steps"), members.end());
+  for (const std::string& member : members) EXPECT_EQ(member.find("prism_private"), std::string::npos) << member;
+  // D3D packing: in cbuffer Packed, the float3 follows the float at offset 4.
+  for (const UniformBuffer& buffer : fragment.uniformBuffers)
+    for (const BufferMember& member : buffer.members)
+      if (member.name == "_Packed") EXPECT_EQ(member.offset, 4u);
+
+  // Drawn: saturate(0.3 * 2) + _Pad 0.125 + (_Steps[1] 0 + 0.25), then _Packed.yz.
+  auto frame = renderFixture("uniform-write.scene.json", diagnostics);
+  ASSERT_TRUE(frame) << testing::PrintToString(messages(diagnostics));
+  EXPECT_EQ(frame->validationMessages, std::vector<std::string>{});
+  const scene::Vec4 centre = frame->image.at(8, 8);
+  EXPECT_NEAR(centre.x, 0.975, 1e-6);
+  EXPECT_NEAR(centre.y, 0.5, 1e-6);
+  EXPECT_NEAR(centre.z, 0.75, 1e-6);
+}
+
+TEST(UnityCompat, AMistakeWithAWrittenUniformNamesTheUniform) {
+  expectCompileErrors("uniform-write-error.shader",
+                      {"uniform-write-error.shader:13:12: error: '_Boost': can't use function syntax on variable",
+                       "uniform-write-error.shader:6:4: note: in the vertex stage of pass #0, variant <no keywords "
+                       "defined>"});
 }
 
 // ---- AlphaToMask ------------------------------------------------------------------

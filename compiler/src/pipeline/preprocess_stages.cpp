@@ -1,6 +1,7 @@
 #include "prism/compiler/pipeline/preprocess_stages.h"
 
 #include "prism/compiler/parallel.h"
+#include "prism/compiler/pipeline/glslang_compat.h"
 #include "prism/compiler/pipeline/reported_once.h"
 
 namespace prism::pipeline {
@@ -12,9 +13,10 @@ std::vector<std::optional<std::string>> preprocessStages(const PreprocessInputs&
   parallelFor(inputs.jobs.size(), inputs.threads, [&](size_t i) {
     const StageJob& job = inputs.jobs[i];
     const PassProgram& program = *inputs.shader.programs[job.key.pass];
-    const StageSource source{job.key.stage, program.entryPoint(job.key.stage), program.text, job.preamble,
-                             inputs.path};
-    preprocessed[i] = preprocessStage(source, inputs.includes, files, problems[i]);
+    const StageSource source{job.key.stage, program.entryPoint(job.key.stage), program.text,
+                             glslangCompatPreamble() + job.preamble, inputs.path};
+    if (std::optional<std::string> text = preprocessStage(source, inputs.includes, files, problems[i]))
+      preprocessed[i] = privatizeAssignedUniforms(*text);
   });
   ReportedOnce reported;
   for (size_t i = 0; i < inputs.jobs.size(); ++i) {

@@ -1,6 +1,7 @@
 #pragma once
 // Step: preprocess every stage job with glslang (includes resolved, #if on
-// the job's defines), in parallel. Problems are reported once, in job order.
+// the job's defines), in parallel, with what glslang 12.0 lacks supplied
+// (glslang_compat.h). Problems are reported once, in job order.
 
 #include <optional>
 #include <string>
