@@ -107,6 +107,12 @@ target_link_libraries(prism_stability_tests PRIVATE prism_compiler prism_runtime
 gtest_discover_tests(prism_stability_tests TEST_PREFIX "stability." DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS stability)
 
+# Unity's built-in shaders (../shared/unity or $PRISM_UNITY_SHADERS; skipped without them).
+add_executable(prism_corpus_tests corpus/builtin_shaders_test.cpp)
+target_link_libraries(prism_corpus_tests PRIVATE prism_test_support GTest::gtest_main prism_warnings)
+gtest_discover_tests(prism_corpus_tests TEST_PREFIX "corpus." DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS corpus TIMEOUT 900)
+
 # The module graph of docs/ARCHITECTURE.md, checked on every #include.
 add_test(NAME architecture.module_graph
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/architecture/module_graph_test.sh ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,128 @@
+// Unity 5.4.6f3's built-in shaders, unmodified, through `prism compile -I
+// CGIncludes` (docs/UNITY.md, "The built-in shaders of Unity 5.4"). The corpus
+// is found at ../shared/unity from the source tree or at $PRISM_UNITY_SHADERS;
+// without it every test is skipped, saying so.
+//
+// Which shaders count: of the .shader files under DefaultResources/ and
+// DefaultResourcesExtra/, surface shaders (`#pragma surface`) are the surface
+// generator's; files without a CGPROGRAM or HLSLPROGRAM block (fixed-function
+// passes, UsePass) have nothing to compile. The rest are the vertex/fragment
+// shaders: Standard and StandardSpecular, whose full variant sets exceed
+// 65,536 and which are compiled from a collection, and 65 others, compiled
+// with every variant.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "run_command.h"
+#include "temp_dir.h"
+
+namespace prism::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kVersion = "builtin_shaders-5.4.6f3";
+
+// The corpus folder of Unity 5.4, or empty when it is not there.
+std::string corpus() {
+  const char* given = std::getenv("PRISM_UNITY_SHADERS");
+  const fs::path root = given && *given ? fs::path(given) : fs::path(sourceDir()) / ".." / "shared" / "unity";
+  const fs::path folder = (root / kVersion).lexically_normal();
+  std::error_code ignored;
+  return fs::is_directory(folder / "CGIncludes", ignored) ? folder.string() : std::string();
+}
+
+#define REQUIRE_CORPUS(folder)                                                                               \
+  const std::string folder = corpus();                                                                       \
+  if (folder.empty())                                                                                        \
+    GTEST_SKIP() << "Unity's built-in shaders are not at ../shared/unity/" << kVersion                       \
+                 << " (nor at $PRISM_UNITY_SHADERS/" << kVersion << "): nothing to compile";
+
+struct Corpus {
+  std::vector<std::string> surface, withoutProgram, vertexFragment;  // paths relative to the corpus folder
+};
+
+Corpus classify(const std::string& folder) {
+  static const std::regex surface(R"(#pragma\s+surface\b)");
+  static const std::regex program(R"((CG|HLSL)PROGRAM)");
+  std::vector<std::string> files;
+  for (const char* sub : {"DefaultResources", "DefaultResourcesExtra"})
+    for (const fs::directory_entry& entry : fs::recursive_directory_iterator(fs::path(folder) / sub))
+      if (entry.is_regular_file() && entry.path().extension() == ".shader")
+        files.push_back(fs::relative(entry.path(), folder).string());
+  std::sort(files.begin(), files.end());
+  Corpus corpus;
+  for (const std::string& file : files) {
+    const std::string text = readFileOrEmpty(folder + "/" + file);
+    if (std::regex_search(text, surface)) corpus.surface.push_back(file);
+    else if (!std::regex_search(text, program)) corpus.withoutProgram.push_back(file);
+    else corpus.vertexFragment.push_back(file);
+  }
+  return corpus;
+}
+
+bool isStandard(const std::string& file) {
+  const std::string name = fs::path(file).filename().string();
+  return name == "Standard.shader" || name == "StandardSpecular.shader";
+}
+
+// The first error `prism compile` printed, else the end of what it printed.
+std::string firstError(const CommandResult& result) {
+  std::istringstream lines(result.err);
+  for (std::string line; std::getline(lines, line);)
+    if (line.find(": error: ") != std::string::npos) return line;
+  return "exit status " + std::to_string(result.exitCode) + ": " + result.err.substr(0, 500);
+}
+
+TEST(BuiltinShaders54, ThereAre65VertexFragmentShadersBesidesTheStandardOnes) {
+  REQUIRE_CORPUS(folder);
+  const Corpus c = classify(folder);
+  EXPECT_EQ(c.surface.size(), 59u);
+  EXPECT_EQ(c.withoutProgram.size(), 16u);
+  ASSERT_EQ(c.vertexFragment.size(), 67u);
+  EXPECT_EQ(std::count_if(c.vertexFragment.begin(), c.vertexFragment.end(), isStandard), 2);
+}
+
+TEST(BuiltinShaders54, All65CompileUnmodifiedWithEveryVariant) {
+  REQUIRE_CORPUS(folder);
+  const Corpus c = classify(folder);
+  TempDir out;
+  size_t compiled = 0, tried = 0;
+  std::string failures;
+  for (const std::string& file : c.vertexFragment) {
+    if (isStandard(file)) continue;
+    ++tried;
+    const CommandResult result = runPrism({"compile", "-I", folder + "/CGIncludes", "--no-cache", "-j", "2",
+                                           folder + "/" + file, "-o", out.str() + "/" + std::to_string(tried)});
+    if (result.exitCode == 0) ++compiled;
+    else failures += "  " + file + ": " + firstError(result) + "\n";
+  }
+  EXPECT_EQ(tried, 65u);
+  EXPECT_EQ(compiled, 65u) << compiled << " of " << tried << " compiled; the others, with their first error:\n"
+                           << failures;
+}
+
+TEST(BuiltinShaders54, StandardAndStandardSpecularCompileFromACollection) {
+  REQUIRE_CORPUS(folder);
+  TempDir out;
+  const std::string extra = folder + "/DefaultResourcesExtra/";
+  const CommandResult result =
+      runPrism({"compile", "-I", folder + "/CGIncludes", "--no-cache", "-j", "2", "--collection",
+                "tests/fixtures/collections/unity54-standard.collection.json", extra + "Standard.shader",
+                extra + "StandardSpecular.shader", "-o", out.str()});
+  ASSERT_EQ(result.exitCode, 0) << firstError(result);
+  // Every variant the collection names for each of the nine passes, nothing else.
+  EXPECT_NE(result.out.find("Standard.shader: 29 variants (210963 stripped)"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("StandardSpecular.shader: 29 variants (210963 stripped)"), std::string::npos) << result.out;
+}
+
+}  // namespace
+}  // namespace prism::test
