@@ -3,6 +3,8 @@
 #include <iostream>
 
 #include "commands/commands.h"
+#include "prism/io/read_file.h"
+#include "shaderlib_location.h"
 
 namespace prism::cli {
 
@@ -14,6 +16,40 @@ std::optional<int> readMaxVariants(const CommandArguments& command, uint64_t& ma
   const std::optional<unsigned long long> n = parseCount(*text);
   if (!n || *n == 0) return command.usageError("--max-variants needs a positive whole number, got '" + *text + "'");
   maxVariants = *n;
+  return std::nullopt;
+}
+
+std::optional<int> readShaderSourceOptions(const CommandArguments& command, UnityProfileTable& profiles,
+                                           CompileOptions& options) {
+  const ParsedArguments& parsed = command.parsed;
+  options.includes.includeDirs = parsed.values("I");
+  options.includes.shaderlibDir = bundledShaderlibDir();
+
+  profiles = UnityProfileTable::builtin();
+  DiagnosticList problems;
+  for (const std::string& path : parsed.values("unity-profile"))
+    if (const std::optional<std::string> text = readSourceFile(path, problems)) profiles.load(*text, path, problems);
+  if (problems.hasErrors()) {
+    command.report(problems);
+    return kExitInputErrors;
+  }
+  const std::string version = parsed.value("unity-version").value_or(kDefaultUnityVersion);
+  options.unityProfile = profiles.find(version);
+  if (!options.unityProfile)
+    return command.usageError("unknown Unity version '" + version + "'; known versions: " + profiles.versionList());
+
+  if (auto text = parsed.value("tier")) {
+    if (*text != "1" && *text != "2" && *text != "3") return command.usageError("--tier is 1, 2 or 3, got '" + *text + "'");
+    options.tier = (*text)[0] - '0';
+  }
+  options.macroEdits.clear();
+  for (const auto& [name, value] : parsed.options) {
+    if (name != "D" && name != "U") continue;
+    std::string error;
+    std::optional<MacroEdit> edit = name == "D" ? parseDefineArgument(value, error) : parseUndefineArgument(value, error);
+    if (!edit) return command.usageError(error);
+    options.macroEdits.push_back(std::move(*edit));
+  }
   return std::nullopt;
 }
 
@@ -29,6 +65,10 @@ CommandStart startCommand(const CommandSpec& spec, const std::vector<std::string
   options.push_back({"diagnostics-format", true});
   options.push_back({"help"});
   options.push_back({"h"});
+  if (spec.shaderSources)
+    for (const char* name : {"I", "D", "U", "unity-profile"}) options.push_back({name, true, true});
+  if (spec.shaderSources)
+    for (const char* name : {"unity-version", "tier"}) options.push_back({name, true});
   if (spec.output != OutputOption::None) {
     options.push_back({"o", true});
     options.push_back({"output", true});

@@ -1,7 +1,9 @@
 #pragma once
 // What every `prism` subcommand reads the same way, in one place: -h/--help,
 // -o/--output, --diagnostics-format=text|json, the count of positional
-// arguments, and usage errors with one message shape and exit status 2.
+// arguments, and usage errors with one message shape and exit status 2; and
+// for the commands that preprocess shaders, -I, --unity-version,
+// --unity-profile, --tier, -D and -U (PRISM_SHADER_SOURCE_USAGE).
 
 #include <cstddef>
 #include <cstdint>
@@ -11,6 +13,7 @@
 
 #include "command_line.h"
 #include "diagnostics_output.h"
+#include "prism/compiler/compile_options.h"
 #include "prism/diagnostics/diagnostic.h"
 
 namespace prism::cli {
@@ -27,7 +30,21 @@ struct CommandSpec {
   std::string missingOutput;  // the usage error when a required -o is absent
   size_t minPositional = 0, maxPositional = kAnyCount;
   std::string badPositionalCount;  // the usage error when the count is out of range
+  // Reads shader sources: accepts -I, --unity-version, --unity-profile,
+  // --tier, -D and -U (readShaderSourceOptions).
+  bool shaderSources = false;
 };
+
+// The --help lines of the shader-source options, the same in every command
+// (a literal, so that usage texts can be joined with it at compile time).
+#define PRISM_SHADER_SOURCE_USAGE \
+  "  -I DIR                       add an include folder (repeatable), searched after the including\n" \
+  "                               file's folder and before the bundled shader library\n" \
+  "  --unity-version VERSION      the Unity compiler profile: 5.4 (default) or 2022.3 (docs/UNITY.md)\n" \
+  "  --unity-profile FILE         add or replace a Unity version from a profile file (repeatable)\n" \
+  "  --tier 1|2|3                 the graphics tier, for its macros (default 3)\n" \
+  "  -D NAME[=VALUE]              define a macro after the profile's (repeatable; VALUE defaults to 1)\n" \
+  "  -U NAME                      remove a macro the profile or an earlier -D defines (repeatable)\n"
 
 struct CommandArguments {
   std::string command;
@@ -51,5 +68,13 @@ CommandStart startCommand(const CommandSpec& spec, const std::vector<std::string
 // `--max-variants N` (variants, compile, collect) into `maxVariants` when given;
 // the usage error's exit status when N is not a positive whole number.
 std::optional<int> readMaxVariants(const CommandArguments& command, uint64_t& maxVariants);
+
+// -I (then the bundled library), the Unity profile (--unity-profile FILE
+// adds or replaces versions in `profiles`, --unity-version picks one), --tier
+// and -D/-U in the order given, into `options`; `profiles` must outlive it.
+// The exit status when something is wrong: 2 for usage (an unknown version
+// lists the known ones; a bad -D names it), 1 for a profile file with errors.
+std::optional<int> readShaderSourceOptions(const CommandArguments& command, UnityProfileTable& profiles,
+                                           CompileOptions& options);
 
 }  // namespace prism::cli

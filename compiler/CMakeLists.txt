@@ -7,6 +7,17 @@ find_package(spirv_cross_hlsl CONFIG REQUIRED)
 find_package(spirv_cross_msl CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
+# The Unity compiler profiles, built in (compiler/unity_profile.h).
+set(PRISM_PROFILE_FILES unity-5.4.profile unity-2022.3.profile)
+set(PRISM_BUILTIN_PROFILES "")
+foreach(profile IN LISTS PRISM_PROFILE_FILES)
+  set(path ${CMAKE_CURRENT_SOURCE_DIR}/profiles/${profile})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${path})
+  file(READ ${path} text)
+  string(APPEND PRISM_BUILTIN_PROFILES "      {\"${profile}\", R\"prism_profile(${text})prism_profile\"},\n")
+endforeach()
+configure_file(src/builtin_profiles.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_profiles.cpp @ONLY)
+
 prism_library(compiler
   SOURCES
     src/shaderlab/lexer.cpp
@@ -21,6 +32,8 @@ prism_library(compiler
     src/reflection.cpp
     src/compile_cache.cpp
     src/compile_options.cpp
+    src/unity_profile.cpp
+    ${CMAKE_CURRENT_BINARY_DIR}/builtin_profiles.cpp
     src/compile_pipeline.cpp
     src/build_stamp.cpp
     src/pipeline/parse_and_expand.cpp

@@ -4,7 +4,6 @@
 #include <iostream>
 
 #include "../command_preamble.h"
-#include "../shaderlib_location.h"
 #include "commands.h"
 #include "prism/io/atomic_file.h"
 #include "prism/tools/variant_collector.h"
@@ -21,8 +20,7 @@ writes them as a variant collection (docs/COLLECTIONS.md) for
 
 options:
   -o, --output FILE            the collection to write (required)
-  -I DIR                       include folder for the shaders (repeatable)
-  --max-variants N             expand passes of up to N variants (default 65536); compiling
+)" PRISM_SHADER_SOURCE_USAGE R"(  --max-variants N             expand passes of up to N variants (default 65536); compiling
                                from the collection needs no such limit
   --json                       print the collection on stdout as well
   --diagnostics-format FORMAT  text (default) or json, for messages on stderr
@@ -36,12 +34,13 @@ std::string plural(size_t n, const char* word) { return std::to_string(n) + " " 
 const CommandSpec kCommand{
     "collect",
     kUsage,
-    {{"I", true, true}, {"max-variants", true}, {"json"}},
+    {{"max-variants", true}, {"json"}},
     OutputOption::Required,
     /*missingOutput=*/"no output file: give -o COLLECTION.json",
     /*minPositional=*/1,
     /*maxPositional=*/kAnyCount,
-    /*badPositionalCount=*/"no scene files"};
+    /*badPositionalCount=*/"no scene files",
+    /*shaderSources=*/true};
 
 }  // namespace
 
@@ -54,8 +53,8 @@ int runCollectCommand(const std::vector<std::string>& args) {
 
   CompileOptions options;
   if (const std::optional<int> exit = readMaxVariants(command, options.expansion.maxVariants)) return *exit;
-  options.includes.includeDirs = parsed.values("I");
-  options.includes.shaderlibDir = bundledShaderlibDir();
+  UnityProfileTable profiles;
+  if (const std::optional<int> exit = readShaderSourceOptions(command, profiles, options)) return *exit;
   DiagnosticList diagnostics;
   std::vector<scene::Scene> scenes;
   for (const std::string& path : parsed.positional)

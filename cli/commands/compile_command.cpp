@@ -9,7 +9,6 @@
 #include <map>
 
 #include "../command_preamble.h"
-#include "../shaderlib_location.h"
 #include "commands.h"
 #include "prism/io/atomic_file.h"
 #include "prism/compiler/compile_cache.h"
@@ -28,8 +27,7 @@ content-addressed blobs DIR/blobs/HASH.spv.
 
 options:
   -o, --output DIR             output folder (required)
-  -I DIR                       add an include folder (repeatable; searched after the shader's own folder)
-  -j, --jobs N                 compile on N threads (default: one per core)
+)" PRISM_SHADER_SOURCE_USAGE R"(  -j, --jobs N                 compile on N threads (default: one per core)
   -O0, -Os, -O                 optimize for nothing, size or performance (the default)
   --optimize LEVEL             the same as none, size or performance
   --strip-debug                remove debug names from the SPIR-V (reflection is kept in the manifest)
@@ -76,7 +74,7 @@ class ProgressBar {
 const CommandSpec kCommand{
     "compile",
     kUsage,
-    {{"I", true, true}, {"j", true}, {"jobs", true}, {"O", true, false, true}, {"optimize", true},
+    {{"j", true}, {"jobs", true}, {"O", true, false, true}, {"optimize", true},
      {"strip-debug"}, {"color-space", true}, {"half"}, {"emit", true}, {"cache", true}, {"no-cache"},
      {"max-variants", true}, {"collection", true, true}, {"always-include", true, true},
      {"depfile", true}, {"json"}},
@@ -84,7 +82,8 @@ const CommandSpec kCommand{
     /*missingOutput=*/"no output folder: give -o DIR",
     /*minPositional=*/1,
     /*maxPositional=*/kAnyCount,
-    /*badPositionalCount=*/"no input files"};
+    /*badPositionalCount=*/"no input files",
+    /*shaderSources=*/true};
 
 }  // namespace
 
@@ -99,8 +98,8 @@ int runCompileCommand(const std::vector<std::string>& args) {
   if (depfile && parsed.positional.size() != 1) return usageError("--depfile takes one input file");
 
   CompileOptions options;
-  options.includes.includeDirs = parsed.values("I");
-  options.includes.shaderlibDir = bundledShaderlibDir();
+  UnityProfileTable profiles;
+  if (const std::optional<int> exit = readShaderSourceOptions(command, profiles, options)) return *exit;
   if (auto text = parsed.value("j") ? parsed.value("j") : parsed.value("jobs")) {
     auto n = parseCount(*text);
     if (!n || *n == 0 || *n > 1024) return usageError("--jobs needs a whole number from 1 to 1024, got '" + *text + "'");

@@ -6,7 +6,6 @@
 #include <nlohmann/json.hpp>
 
 #include "../command_preamble.h"
-#include "../shaderlib_location.h"
 #include "commands.h"
 #include "prism/io/atomic_file.h"
 #include "prism/runtime/renderer.h"
@@ -27,8 +26,7 @@ options:
   -o, --output FILE            the PNG to write (required)
   --manifest DIR               take compiled shaders from DIR (prism compile's output);
                                without it, shaders compile on the fly
-  -I DIR                       include folder for compiling on the fly (repeatable)
-  --device NAME|INDEX          the Vulkan device (default: lavapipe, else the first)
+)" PRISM_SHADER_SOURCE_USAGE R"(  --device NAME|INDEX          the Vulkan device (default: lavapipe, else the first)
   --allow-fallback             draw the closest variant where the exact one is missing (reported
                                in the statistics); without it a missing variant is an error
   --no-batching                turn dynamic batching off
@@ -104,13 +102,14 @@ void printStats(const runtime::RenderResult& r) {
 const CommandSpec kCommand{
     "render",
     kUsage,
-    {{"manifest", true}, {"I", true, true}, {"device", true}, {"allow-fallback"}, {"no-batching"},
+    {{"manifest", true}, {"device", true}, {"allow-fallback"}, {"no-batching"},
      {"float"}, {"half"}, {"frame-debug", true}, {"stats"}, {"json"}},
     OutputOption::Required,
     /*missingOutput=*/"no output file: give -o OUT.png",
     /*minPositional=*/1,
     /*maxPositional=*/1,
-    /*badPositionalCount=*/"give one scene file"};
+    /*badPositionalCount=*/"give one scene file",
+    /*shaderSources=*/true};
 
 }  // namespace
 
@@ -122,8 +121,8 @@ int runRenderCommand(const std::vector<std::string>& args) {
   const std::string& output = *command.output;
 
   CompileOptions compile;
-  compile.includes.includeDirs = parsed.values("I");
-  compile.includes.shaderlibDir = bundledShaderlibDir();
+  UnityProfileTable profiles;
+  if (const std::optional<int> exit = readShaderSourceOptions(command, profiles, compile)) return *exit;
   compile.halfPrecision = parsed.has("half");
   tools::CompilingShaderProvider compiler(compile);
   runtime::RendererOptions setup;

@@ -8,7 +8,6 @@
 #include <iostream>
 
 #include "../command_preamble.h"
-#include "../shaderlib_location.h"
 #include "commands.h"
 #include "prism/io/atomic_file.h"
 #include "prism/validation/report_format.h"
@@ -40,8 +39,7 @@ options:
   --threshold STEPS            max error on non-edge pixels, in 1/255 output steps (default 1)
   --size WxH                   image size of the built scenes (default 128x128)
   --color-space gamma|linear|both   for a .shader input (default both)
-  -I DIR                       include folder for compiling (repeatable)
-  --device NAME|INDEX          the Vulkan device (default: lavapipe, else the first)
+)" PRISM_SHADER_SOURCE_USAGE R"(  --device NAME|INDEX          the Vulkan device (default: lavapipe, else the first)
   --json                       print the report as JSON on stdout
   --diagnostics-format FORMAT  text (default) or json, for messages on stderr
   -h, --help                   show this help
@@ -57,12 +55,13 @@ const CommandSpec kCommand{
     "validate",
     kUsage,
     {{"scene", true, true}, {"model", true}, {"threshold", true}, {"size", true}, {"color-space", true},
-     {"I", true, true}, {"device", true}, {"json"}},
+     {"device", true}, {"json"}},
     OutputOption::Optional,
     /*missingOutput=*/"",
     /*minPositional=*/0,
     /*maxPositional=*/1,
-    /*badPositionalCount=*/"give one shader, manifest or manifest folder"};
+    /*badPositionalCount=*/"give one shader, manifest or manifest folder",
+    /*shaderSources=*/true};
 
 }  // namespace
 
@@ -98,8 +97,8 @@ int runValidateCommand(const std::vector<std::string>& args) {
     if (const std::optional<scene::ColorSpace> one = scene::parseColorSpace(*space)) options.colorSpaces = {*one};
     else if (*space != "both") return usage("--color-space is gamma, linear or both, got '" + *space + "'");
   }
-  options.compile.includes.includeDirs = parsed.values("I");
-  options.compile.includes.shaderlibDir = bundledShaderlibDir();
+  UnityProfileTable profiles;
+  if (const std::optional<int> exit = readShaderSourceOptions(command, profiles, options.compile)) return *exit;
   options.device.device = parsed.value("device").value_or("");
   const std::optional<std::string>& output = command.output;
 

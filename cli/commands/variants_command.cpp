@@ -6,7 +6,6 @@
 
 #include "../command_preamble.h"
 #include "../variants_report.h"
-#include "../shaderlib_location.h"
 #include "commands.h"
 #include "prism/compiler/shaderlab/parser.h"
 #include "prism/io/read_file.h"
@@ -27,8 +26,7 @@ options:
   --scene FILE                 list the variants this scene draws with (repeatable): the
                                snippet's "N keyword variants used in scene:" section
   --shortcuts FILE             add keyword shortcuts from FILE (repeatable; format in docs/KEYWORDS.md)
-  -I DIR                       add an include folder: pragmas in included files count (repeatable)
-  --diagnostics-format FORMAT  text (default) or json, for messages on stderr
+)" PRISM_SHADER_SOURCE_USAGE R"(  --diagnostics-format FORMAT  text (default) or json, for messages on stderr
   -h, --help                   show this help
 
 exit status: 0 success, 1 errors in the input, 2 bad usage
@@ -37,13 +35,13 @@ exit status: 0 success, 1 errors in the input, 2 bad usage
 const CommandSpec kCommand{
     "variants",
     kUsage,
-    {{"json"}, {"max-variants", true}, {"list-limit", true}, {"shortcuts", true, true}, {"scene", true, true},
-     {"I", true, true}},
+    {{"json"}, {"max-variants", true}, {"list-limit", true}, {"shortcuts", true, true}, {"scene", true, true}},
     OutputOption::None,
     /*missingOutput=*/"",
     /*minPositional=*/1,
     /*maxPositional=*/kAnyCount,
-    /*badPositionalCount=*/"no input files"};
+    /*badPositionalCount=*/"no input files",
+    /*shaderSources=*/true};
 
 }  // namespace
 
@@ -68,11 +66,13 @@ int runVariantsCommand(const std::vector<std::string>& args) {
   for (const std::string& path : parsed.values("shortcuts")) {
     if (const std::optional<std::string> text = readSourceFile(path, setup)) shortcuts.load(*text, path, setup);
   }
-  IncludeResolver resolver;
-  resolver.includeDirs = parsed.values("I");
-  resolver.shaderlibDir = bundledShaderlibDir();
+  CompileOptions options;
+  UnityProfileTable profiles;
+  if (const std::optional<int> exit = readShaderSourceOptions(command, profiles, options)) return *exit;
+  options.expansion = expansion;
+  options.shortcuts = &shortcuts;
   SourceFileCache files;
-  const IncludeContext includes{resolver, files, true};
+  const IncludeContext includes{options.includes, files, true};
 
   // The scenes' variants, by the renderer's own selection.
   std::optional<VariantCollection> sceneUse;
@@ -80,10 +80,6 @@ int runVariantsCommand(const std::vector<std::string>& args) {
     std::vector<scene::Scene> scenes;
     for (const std::string& path : parsed.values("scene"))
       if (auto scene = scene::loadScene(path, setup)) scenes.push_back(std::move(*scene));
-    CompileOptions options;
-    options.includes = resolver;
-    options.expansion = expansion;
-    options.shortcuts = &shortcuts;
     if (!setup.hasErrors()) sceneUse = tools::collectSceneVariants(scenes, options, setup);
   }
   if (!setup.empty()) command.report(setup);

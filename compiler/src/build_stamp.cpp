@@ -43,6 +43,7 @@ std::string buildStampPath(const std::string& cacheDirectory, const std::string&
   h.field(optimizationLevelName(options.optimize)).field(options.stripDebugInfo ? "strip" : "keep");
   h.field(scene::colorSpaceName(options.colorSpace));
   if (options.halfPrecision) h.field("half");
+  for (const std::string& field : macroKeyFields(options)) h.field(field);
   for (const std::string& language : options.emit) h.field("emit " + language);
   for (const std::string& dir : options.includes.includeDirs) h.field("-I " + dir);
   h.field(options.includes.shaderlibDir).field(std::to_string(options.expansion.maxVariants));

@@ -4,6 +4,12 @@
 #include "AutoLight.cginc"
 #include "UnityPBSLighting.cginc"
 
+// Prism's library clamps to half's range (HLSLSupport.cginc); Unity's own
+// include files have no such macro.
+#if !defined(PrismHalfRange)
+	#define PrismHalfRange(x) (x)
+#endif
+
 float4 _Tint;
 sampler2D _MainTex;
 float4 _MainTex_ST;

@@ -10,6 +10,11 @@ manifest::Manifest assembleManifest(const ManifestInputs& inputs) {
   const CompileOptions& options = inputs.options;
   out.options = {optimizationLevelName(options.optimize), options.stripDebugInfo,
                       options.colorSpace, options.halfPrecision};
+  const UnityProfile& profile = unityProfileOf(options);
+  out.options.unityVersion = profile.version;
+  out.options.tier = options.tier;
+  out.options.unityProfile = profileHash(profile, options.tier);
+  for (const MacroEdit& edit : options.macroEdits) out.options.defines.push_back(edit.text());
   for (size_t p = 0; p < inputs.passes.size(); ++p) {
     const PassVariants& pass = inputs.passes[p];
     manifest::Pass entry;

@@ -12,6 +12,9 @@ std::string programKey(ShaderStage stage, const std::string& entryPoint, const s
   h.field("prism " PRISM_VERSION).field(glslangVersion()).field(spirvToolsVersion());
   h.field(optimizationLevelName(options.optimize)).field(options.stripDebugInfo ? "strip" : "keep");
   if (options.halfPrecision) h.field("half");
+  // The preprocessed text already shows what the macros changed; the profile
+  // and -D/-U are named too, so that no two builds can ever share an entry by accident.
+  for (const std::string& field : macroKeyFields(options)) h.field(field);
   h.field(stageName(stage)).field(entryPoint).field(preprocessed);
   return h.finishHex();
 }

@@ -38,7 +38,7 @@ std::optional<ExpandedShader> parseAndExpand(const std::string& path, const Comp
 
   out.programs.assign(out.passes.size(), std::nullopt);
   for (size_t p = 0; p < out.passes.size(); ++p)
-    if (out.passes[p].pass->program) out.programs[p] = readPassProgram(out.passes[p], diagnostics);
+    if (out.passes[p].pass->program) out.programs[p] = readPassProgram(out.passes[p], unityProfileOf(options).cgIncludes, diagnostics);
   if (diagnostics.hasErrors()) return std::nullopt;
   return out;
 }

@@ -2,7 +2,8 @@
 
 namespace prism::pipeline {
 
-std::optional<PassProgram> readPassProgram(const PassVariants& pass, DiagnosticList& diagnostics) {
+std::optional<PassProgram> readPassProgram(const PassVariants& pass, const std::vector<std::string>& cgIncludes,
+                                           DiagnosticList& diagnostics) {
   PassProgram program;
   for (const variants::Pragma& pragma : pass.pragmas) {
     const std::string argument = pragma.arguments.empty() ? "" : pragma.arguments[0].text;
@@ -20,6 +21,8 @@ std::optional<PassProgram> readPassProgram(const PassVariants& pass, DiagnosticL
     diagnostics.error(at, "the program has no '#pragma fragment NAME'");
     ok = false;
   }
+  if (pass.pass->program->language == shaderlab::ProgramLanguage::Cg)
+    for (const std::string& file : cgIncludes) program.text += "#include \"" + file + "\"\n";
   for (const shaderlab::SourceChunk& chunk : pass.pass->program->chunks) {
     program.text += "#line " + std::to_string(chunk.start.line) + " \"" + chunk.start.file + "\"\n";
     program.text += chunk.text + "\n";

@@ -15,6 +15,9 @@ StageDefineInputs defineInputs(const PassVariants& pass, const PassProgram& prog
   if (const std::string* lightMode = shaderlab::findTag(pass.pass->tags, "LightMode")) inputs.lightMode = *lightMode;
   inputs.colorSpace = options.colorSpace;
   inputs.halfPrecision = options.halfPrecision;
+  inputs.profile = &unityProfileOf(options);
+  inputs.tier = options.tier;
+  inputs.edits = options.macroEdits;
   const variants::VariantSet& set = pass.variants;
   const variants::StageMask mask =
       stage == ShaderStage::Vertex ? variants::StageMask::Vertex : variants::StageMask::Fragment;

@@ -20,16 +20,19 @@ std::string shaderTargetNumber(const std::string& target) {
 }
 
 std::vector<PredefinedMacro> unityPredefinedMacros(const StageDefineInputs& inputs) {
-  std::vector<PredefinedMacro> macros = {
-      {"SHADER_API_VULKAN", "1"},
-      {"SHADER_TARGET", shaderTargetNumber(inputs.target)},
-      {"UNITY_VERSION", "540"},
-  };
-  if (inputs.colorSpace == scene::ColorSpace::Gamma) macros.push_back({"UNITY_COLORSPACE_GAMMA", "1"});
-  if (inputs.halfPrecision) macros.push_back({"PRISM_HALF_PRECISION", "1"});
-  macros.push_back({inputs.stage == ShaderStage::Vertex ? "SHADER_STAGE_VERTEX" : "SHADER_STAGE_FRAGMENT", "1"});
-  if (inputs.lightMode) macros.push_back({"UNITY_PASS_" + upper(*inputs.lightMode), "1"});
-  for (const std::string& keyword : inputs.keywords) macros.push_back({keyword, "1"});
+  const UnityProfile& profile =
+      inputs.profile ? *inputs.profile : *UnityProfileTable::builtin().find(kDefaultUnityVersion);
+  std::vector<std::pair<std::string, std::string>> defined = profile.macrosFor(inputs.tier);
+  defined.emplace_back("SHADER_TARGET", shaderTargetNumber(inputs.target));
+  if (inputs.colorSpace == scene::ColorSpace::Gamma) defined.emplace_back("UNITY_COLORSPACE_GAMMA", "1");
+  if (inputs.halfPrecision) defined.emplace_back("PRISM_HALF_PRECISION", "1");
+  defined.emplace_back(inputs.stage == ShaderStage::Vertex ? "SHADER_STAGE_VERTEX" : "SHADER_STAGE_FRAGMENT", "1");
+  if (inputs.lightMode) defined.emplace_back("UNITY_PASS_" + upper(*inputs.lightMode), "1");
+  for (const MacroEdit& edit : inputs.edits) applyMacroEdit(defined, edit);
+  // A keyword is the variant's identity: it is defined whatever -D/-U said.
+  for (const std::string& keyword : inputs.keywords) applyMacroEdit(defined, {keyword, std::string("1")});
+  std::vector<PredefinedMacro> macros;
+  for (auto& [name, value] : defined) macros.push_back({std::move(name), std::move(value)});
   return macros;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // What a build of a shader may be told: optimization, colour space, precision,
-// includes, threads, the cache, stripping to a collection. Every field has a
+// the Unity profile, tier and -D/-U, includes, threads, the cache, stripping to a collection. Every field has a
 // default, so `CompileOptions{}` compiles every variant as `prism compile` does.
 
 #include <functional>
@@ -10,6 +10,7 @@
 
 #include "prism/compiler/source_files.h"
 #include "prism/compiler/spirv_tools.h"
+#include "prism/compiler/unity_profile.h"
 #include "prism/compiler/variant_collection.h"
 #include "prism/scene/color_space.h"
 #include "prism/variants/expansion.h"
@@ -26,6 +27,11 @@ struct CompileOptions {
   unsigned jobs = 0;                          // 0: one per core
   std::optional<std::string> cacheDirectory;  // nullopt: no cache
   IncludeResolver includes;
+  // The Unity compiler profile (null: the built-in 5.4), the graphics tier
+  // (1..3) and the -D/-U edits applied after it, in order.
+  const UnityProfile* unityProfile = nullptr;
+  int tier = kDefaultGraphicsTier;
+  std::vector<MacroEdit> macroEdits;
   variants::ExpansionOptions expansion;
   const variants::ShortcutTable* shortcuts = nullptr;  // null: the built-in table
   // A note when a pass's variants need different descriptor layouts (for
@@ -41,5 +47,12 @@ struct CompileOptions {
 
 // The shortcut table the options name, else the built-in one.
 const variants::ShortcutTable& shortcutTableOf(const CompileOptions& options);
+
+// The Unity profile the options name, else the built-in default (5.4).
+const UnityProfile& unityProfileOf(const CompileOptions& options);
+
+// The fields of cache keys and build stamps that the profile, tier and -D/-U
+// decide: "unity VERSION tier N profile HASH" and each edit as written.
+std::vector<std::string> macroKeyFields(const CompileOptions& options);
 
 }  // namespace prism

@@ -56,6 +56,14 @@ struct Options {
   bool stripDebugInfo = false;
   scene::ColorSpace colorSpace = scene::ColorSpace::Gamma;  // what the variants were compiled for
   bool halfPrecision = false;  // 16-bit half: needs shaderFloat16; written only when set
+  // The Unity compiler profile the variants were preprocessed with: its
+  // version, the graphics tier and the SHA-256 of its macros for that tier
+  // (prism/compiler/unity_profile.h). Empty version: a manifest from before profiles.
+  std::string unityVersion;
+  int tier = 3;
+  std::string unityProfile;
+  // -D/-U given to the build, in order, as "-DNAME=VALUE" and "-UNAME"; written only when any.
+  std::vector<std::string> defines;
 };
 
 struct Manifest {

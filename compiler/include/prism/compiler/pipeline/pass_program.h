@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "prism/compiler/glslang_frontend.h"
 #include "prism/compiler/shader_variants.h"
@@ -22,6 +23,9 @@ struct PassProgram {
 };
 
 // nullopt, with an error at the program, when an entry point pragma is missing.
-std::optional<PassProgram> readPassProgram(const PassVariants& pass, DiagnosticList& diagnostics);
+// A CGPROGRAM's text starts with an #include of each of `cgIncludes` (the
+// Unity profile's: Unity's compiler includes them into every CGPROGRAM).
+std::optional<PassProgram> readPassProgram(const PassVariants& pass, const std::vector<std::string>& cgIncludes,
+                                           DiagnosticList& diagnostics);
 
 }  // namespace prism::pipeline

@@ -1,8 +1,8 @@
 #pragma once
-// The macros Unity's shader compiler predefines for one stage of one variant
-// (SHADER_API_*, SHADER_TARGET, UNITY_VERSION, UNITY_PASS_*, the keywords).
-// One function from the stage's facts to the list, so the table can become
-// data (one Unity compiler profile per platform) without touching the steps.
+// The macros Unity's shader compiler predefines for one stage of one variant:
+// the Unity profile's (UNITY_VERSION, SHADER_API_*, tier macros; data, see
+// unity_profile.h), SHADER_TARGET, UNITY_COLORSPACE_GAMMA, SHADER_STAGE_*,
+// UNITY_PASS_*, then the -D/-U edits, then the keywords.
 
 #include <optional>
 #include <string>
@@ -26,6 +26,9 @@ struct StageDefineInputs {
   scene::ColorSpace colorSpace = scene::ColorSpace::Gamma;
   bool halfPrecision = false;
   std::vector<std::string> keywords;  // the variant's keywords this stage sees, in keyword order
+  const UnityProfile* profile = nullptr;  // null: the built-in default
+  int tier = kDefaultGraphicsTier;
+  std::vector<MacroEdit> edits;  // -D / -U, in order
 };
 
 // In the order they are defined (docs/COMPILER.md lists them).
