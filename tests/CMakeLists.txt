@@ -20,6 +20,7 @@ add_executable(prism_unit_tests
   unit/variants_test.cpp
   unit/stripping_test.cpp
   unit/shortcut_table_test.cpp
+  unit/unity_profile_test.cpp
   unit/lexer_test.cpp
   unit/pragma_scanner_test.cpp
   unit/parser_test.cpp

@@ -80,7 +80,7 @@ struct ProfileReader {
     if (key.size() == 5 && key.compare(0, 4, "tier") == 0 && key[4] >= '1' && key[4] <= '3') {
       tier = key[4] - '0';
     } else if (key != "define") {
-      error(number, keyStart, "unknown line '" + key + ":' in compiler profile (expected version, define or tier1..tier3)");
+      error(number, keyStart, "unknown line '" + key + ":' in compiler profile (expected version, define, tier1..tier3 or cginclude)");
       return;
     }
     size_t nameEnd = 0;
@@ -180,10 +180,10 @@ bool isMacroName(std::string_view name) {
 
 namespace {
 
-std::optional<MacroEdit> namedEdit(std::string_view name, std::optional<std::string> value, const char* option,
-                                   std::string& error) {
+std::optional<MacroEdit> namedEdit(std::string_view name, std::optional<std::string> value, bool withEquals,
+                                   const char* option, std::string& error) {
   if (name.empty()) {
-    error = std::string(option) + " needs a macro name" + (value ? " before '='" : "");
+    error = std::string(option) + " needs a macro name" + (withEquals ? " before '='" : "");
     return std::nullopt;
   }
   if (!isMacroName(name)) {
@@ -198,12 +198,12 @@ std::optional<MacroEdit> namedEdit(std::string_view name, std::optional<std::str
 
 std::optional<MacroEdit> parseDefineArgument(std::string_view argument, std::string& error) {
   const size_t eq = argument.find('=');
-  if (eq == std::string_view::npos) return namedEdit(argument, std::string("1"), "-D", error);
-  return namedEdit(argument.substr(0, eq), std::string(argument.substr(eq + 1)), "-D", error);
+  if (eq == std::string_view::npos) return namedEdit(argument, std::string("1"), false, "-D", error);
+  return namedEdit(argument.substr(0, eq), std::string(argument.substr(eq + 1)), true, "-D", error);
 }
 
 std::optional<MacroEdit> parseUndefineArgument(std::string_view argument, std::string& error) {
-  return namedEdit(argument, std::nullopt, "-U", error);
+  return namedEdit(argument, std::nullopt, false, "-U", error);
 }
 
 void applyMacroEdit(std::vector<std::pair<std::string, std::string>>& macros, const MacroEdit& edit) {

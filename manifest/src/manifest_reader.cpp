@@ -537,18 +537,15 @@ void readManifest(Reader& r, const json& j, Manifest& manifest) {
       r.boolean(*options, "/options", "halfPrecision", manifest.options.halfPrecision);
       if (!manifest.options.halfPrecision) r.error("/options/halfPrecision", "written only when true");
     }
-    // Absent in manifests written before compiler profiles: then nothing is known of them.
-    if (options->contains("unity")) {
-      if (const json* unity = r.object(*options, "/options", "unity")) {
-        r.checkKeys(*unity, "/options/unity", {"version", "tier", "profile"});
-        r.string(*unity, "/options/unity", "version", manifest.options.unityVersion);
-        unsigned tier = 0;
-        if (r.count(*unity, "/options/unity", "tier", tier)) {
-          if (tier < 1 || tier > 3) r.error("/options/unity/tier", "expected 1, 2 or 3");
-          manifest.options.tier = static_cast<int>(tier);
-        }
-        r.string(*unity, "/options/unity", "profile", manifest.options.unityProfile);
+    if (const json* unity = r.object(*options, "/options", "unity")) {
+      r.checkKeys(*unity, "/options/unity", {"version", "tier", "profile"});
+      r.string(*unity, "/options/unity", "version", manifest.options.unityVersion);
+      unsigned tier = 0;
+      if (r.count(*unity, "/options/unity", "tier", tier)) {
+        if (tier < 1 || tier > 3) r.error("/options/unity/tier", "expected 1, 2 or 3");
+        manifest.options.tier = static_cast<int>(tier);
       }
+      r.string(*unity, "/options/unity", "profile", manifest.options.unityProfile);
     }
     if (options->contains("defines")) {
       r.strings(*options, "/options", "defines", manifest.options.defines);

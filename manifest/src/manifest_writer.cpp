@@ -204,10 +204,9 @@ ordered_json manifestJson(const Manifest& manifest) {
                   {"stripDebugInfo", manifest.options.stripDebugInfo},
                   {"colorSpace", scene::colorSpaceName(manifest.options.colorSpace)}};
   if (manifest.options.halfPrecision) j["options"]["halfPrecision"] = true;
-  if (!manifest.options.unityVersion.empty())
-    j["options"]["unity"] = {{"version", manifest.options.unityVersion},
-                             {"tier", manifest.options.tier},
-                             {"profile", manifest.options.unityProfile}};
+  j["options"]["unity"] = {{"version", manifest.options.unityVersion},
+                           {"tier", manifest.options.tier},
+                           {"profile", manifest.options.unityProfile}};
   if (!manifest.options.defines.empty()) j["options"]["defines"] = manifest.options.defines;
   ordered_json properties = ordered_json::array();
   for (const ShaderProperty& p : manifest.properties) properties.push_back(propertyJson(p));

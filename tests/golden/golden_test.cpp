@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <sstream>
 
 #include "run_command.h"
 
@@ -88,11 +89,17 @@ TEST_P(GoldenJson, JsonReport) {
 //   FILE.shader.expected.manifest.json     the manifest
 //   FILE.shader.expected.reflect.txt       the reflection tables
 //   FILE.shader.expected.compile.diagnostics  stderr of the compile (absent: empty)
+//   FILE.shader.compile-options            extra arguments, one a line (optional)
 TEST_P(GoldenCompile, ManifestAndReflection) {
   const std::string& shader = GetParam();
   const std::string out = (fs::temp_directory_path() / ("prism-golden-" + std::to_string(getpid()))).string();
   fs::remove_all(out);
-  const auto compile = runPrism({"compile", "--no-cache", "-j2", shader, "-o", out});
+  // FILE.shader.compile-options: more arguments for prism compile, one a line.
+  std::vector<std::string> args = {"compile", "--no-cache", "-j2", shader, "-o", out};
+  std::istringstream extra(readFileOrEmpty(std::string(prism::test::sourceDir()) + "/" + shader + ".compile-options"));
+  for (std::string line; std::getline(extra, line);)
+    if (!line.empty()) args.push_back(line);
+  const auto compile = runPrism(args);
   compareOrBless(shader + ".expected.compile.diagnostics", compile.err, true);
   ASSERT_EQ(compile.exitCode, 0) << compile.err;
   const std::string manifest = out + "/" + fs::path(shader).stem().string() + ".manifest.json";

@@ -53,8 +53,9 @@ TEST(UnityDefines, InTheDocumentedOrder) {
   inputs.halfPrecision = true;
   inputs.keywords = {"POINT", "FOG_LINEAR"};
   EXPECT_EQ(names(pipeline::unityPredefinedMacros(inputs)),
-            (std::vector<std::string>{"SHADER_API_VULKAN=1", "SHADER_TARGET=30", "UNITY_VERSION=540",
-                                      "UNITY_COLORSPACE_GAMMA=1", "PRISM_HALF_PRECISION=1", "SHADER_STAGE_FRAGMENT=1",
+            (std::vector<std::string>{"UNITY_VERSION=546", "SHADER_API_D3D11=1", "SHADER_API_DESKTOP=1", "UNITY_FORCE_CONCATENATE_MATRICES=1",
+                                      "UNITY_SPECCUBE_BOX_PROJECTION=1", "UNITY_SPECCUBE_BLENDING=1", "UNITY_ENABLE_REFLECTION_BUFFERS=1",
+                                      "UNITY_PBS_USE_BRDF1=1", "SHADER_TARGET=30", "UNITY_COLORSPACE_GAMMA=1", "PRISM_HALF_PRECISION=1", "SHADER_STAGE_FRAGMENT=1",
                                       "UNITY_PASS_FORWARDADD=1", "POINT=1", "FOG_LINEAR=1"}));
   EXPECT_EQ(pipeline::definePreamble({{"A", "1"}, {"B", "30"}}), "#define A 1\n#define B 30\n");
 }
@@ -63,8 +64,9 @@ TEST(UnityDefines, LinearAndNoLightModeDefineNeither) {
   pipeline::StageDefineInputs inputs;
   inputs.colorSpace = scene::ColorSpace::Linear;
   EXPECT_EQ(names(pipeline::unityPredefinedMacros(inputs)),
-            (std::vector<std::string>{"SHADER_API_VULKAN=1", "SHADER_TARGET=25", "UNITY_VERSION=540",
-                                      "SHADER_STAGE_VERTEX=1"}));
+            (std::vector<std::string>{"UNITY_VERSION=546", "SHADER_API_D3D11=1", "SHADER_API_DESKTOP=1", "UNITY_FORCE_CONCATENATE_MATRICES=1",
+                                      "UNITY_SPECCUBE_BOX_PROJECTION=1", "UNITY_SPECCUBE_BLENDING=1", "UNITY_ENABLE_REFLECTION_BUFFERS=1",
+                                      "UNITY_PBS_USE_BRDF1=1", "SHADER_TARGET=25", "SHADER_STAGE_VERTEX=1"}));
   EXPECT_EQ(pipeline::shaderTargetNumber("3.0"), "30");
   EXPECT_EQ(pipeline::shaderTargetNumber("4.5"), "45");
   EXPECT_EQ(pipeline::shaderTargetNumber("5"), "50");

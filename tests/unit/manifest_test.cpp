@@ -62,6 +62,23 @@ TEST(Manifest, ReadsTheTypedModel) {
   EXPECT_TRUE(m->blobs.count(add.variants[0].vertexBlob));
 }
 
+// The Unity profile and -D/-U a build used (tests/fixtures/compile/defines.shader.compile-options).
+TEST(Manifest, ReadsTheProfileAndDefines) {
+  DiagnosticList diagnostics;
+  const std::string path = source("tests/fixtures/compile/defines.shader.expected.manifest.json");
+  auto m = parseManifest(test::readFileOrEmpty(path), path, diagnostics);
+  ASSERT_TRUE(m);
+  EXPECT_EQ(m->options.unityVersion, "5.4");
+  EXPECT_EQ(m->options.tier, 2);
+  EXPECT_EQ(m->options.unityProfile.size(), 64u);
+  EXPECT_EQ(m->options.defines, (std::vector<std::string>{"-DTINT=0.25", "-UUNITY_SPECCUBE_BLENDING"}));
+  auto tutorial = parseManifest(test::readFileOrEmpty(source(kTutorialManifest)), "t.json", diagnostics);
+  ASSERT_TRUE(tutorial);
+  EXPECT_EQ(tutorial->options.tier, 3);
+  EXPECT_TRUE(tutorial->options.defines.empty());
+  EXPECT_NE(tutorial->options.unityProfile, m->options.unityProfile);  // tier 2's macros differ
+}
+
 TEST(Manifest, KeywordSetScopeSurvivesReading) {
   Manifest m;
   m.options = {"performance", false, scene::ColorSpace::Gamma, false};

@@ -58,7 +58,7 @@ struct Options {
   bool halfPrecision = false;  // 16-bit half: needs shaderFloat16; written only when set
   // The Unity compiler profile the variants were preprocessed with: its
   // version, the graphics tier and the SHA-256 of its macros for that tier
-  // (prism/compiler/unity_profile.h). Empty version: a manifest from before profiles.
+  // (prism/compiler/unity_profile.h).
   std::string unityVersion;
   int tier = 3;
   std::string unityProfile;

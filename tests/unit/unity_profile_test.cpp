@@ -1,0 +1,232 @@
+// Unity compiler profiles (compiler/unity_profile.h): the table reader, the
+// built-in versions, -D/-U, and the CLI's --unity-version, --unity-profile,
+// --tier, -D and -U end to end.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "prism/compiler/pipeline/unity_defines.h"
+#include "prism/compiler/unity_profile.h"
+#include "run_command.h"
+#include "temp_dir.h"
+
+namespace prism::test {
+namespace {
+
+std::vector<std::string> texts(const DiagnosticList& diagnostics) {
+  std::vector<std::string> out;
+  for (const Diagnostic& d : diagnostics.items()) out.push_back(formatDiagnostic(d));
+  return out;
+}
+
+std::vector<std::string> joined(const std::vector<std::pair<std::string, std::string>>& macros) {
+  std::vector<std::string> out;
+  for (const auto& [name, value] : macros) out.push_back(name + "=" + value);
+  return out;
+}
+
+TEST(UnityProfile, TheBuiltInProfilesLoadWithoutProblems) {
+  UnityProfileTable table;
+  for (const BuiltinProfileText& profile : builtinProfileTexts()) {
+    DiagnosticList diagnostics;
+    EXPECT_TRUE(table.load(profile.text, profile.file, diagnostics)) << profile.file;
+    EXPECT_TRUE(diagnostics.empty()) << profile.file << ": " << texts(diagnostics).front();
+  }
+  EXPECT_EQ(UnityProfileTable::builtin().versionList(), "2022.3, 5.4");
+  ASSERT_NE(UnityProfileTable::builtin().find(kDefaultUnityVersion), nullptr);
+}
+
+TEST(UnityProfile, TierMacrosAndCgIncludes) {
+  const UnityProfile& v54 = *UnityProfileTable::builtin().find("5.4");
+  EXPECT_EQ(joined(v54.macrosFor(3)),
+            (std::vector<std::string>{"UNITY_VERSION=546", "SHADER_API_D3D11=1", "SHADER_API_DESKTOP=1",
+                                      "UNITY_FORCE_CONCATENATE_MATRICES=1", "UNITY_SPECCUBE_BOX_PROJECTION=1",
+                                      "UNITY_SPECCUBE_BLENDING=1", "UNITY_ENABLE_REFLECTION_BUFFERS=1",
+                                      "UNITY_PBS_USE_BRDF1=1"}));
+  EXPECT_EQ(joined(v54.macrosFor(1)).back(), "UNITY_PBS_USE_BRDF3=1");
+  EXPECT_EQ(joined(v54.macrosFor(2)).back(), "UNITY_PBS_USE_BRDF2=1");
+  EXPECT_TRUE(v54.cgIncludes.empty());
+  const UnityProfile& v2022 = *UnityProfileTable::builtin().find("2022.3");
+  EXPECT_EQ(v2022.cgIncludes,
+            (std::vector<std::string>{"HLSLSupport.cginc", "UnityShaderVariables.cginc", "UnityShaderUtilities.cginc"}));
+  const auto macros = joined(v2022.macrosFor(3));
+  for (const char* expected : {"UNITY_VERSION=202239", "SHADER_API_VULKAN=1", "Texture2D_half=Texture2D",
+                               "sampler2D_float=sampler2D", "UNITY_HARDWARE_TIER3=1", "UNITY_PBS_USE_BRDF1=1"})
+    EXPECT_NE(std::find(macros.begin(), macros.end(), expected), macros.end()) << expected;
+  EXPECT_NE(profileHash(v54, 3), profileHash(v54, 2));
+  EXPECT_NE(profileHash(v54, 3), profileHash(v2022, 3));
+}
+
+TEST(UnityProfile, AFileAddsOrReplacesAVersion) {
+  UnityProfileTable table = UnityProfileTable::builtin();
+  DiagnosticList diagnostics;
+  ASSERT_TRUE(table.load("version: 5.4\ndefine: SHADER_API_GLCORE\ndefine: UNITY_VERSION 547 # patched\n",
+                         "mine.profile", diagnostics));
+  ASSERT_TRUE(table.load("version: 2017.4\ndefine: UNITY_VERSION 201749\n", "old.profile", diagnostics));
+  EXPECT_TRUE(diagnostics.empty());
+  EXPECT_EQ(table.versionList(), "2017.4, 2022.3, 5.4");
+  EXPECT_EQ(joined(table.find("5.4")->macrosFor(3)), (std::vector<std::string>{"SHADER_API_GLCORE=1", "UNITY_VERSION=547"}));
+  EXPECT_EQ(table.find("5.4")->file, "mine.profile");
+}
+
+// Each malformed line is reported where it is, and a file with errors adds nothing.
+TEST(UnityProfile, MalformedLinesAreReportedAtTheirLineAndColumn) {
+  struct Case {
+    std::string text;
+    std::string diagnostic;
+  };
+  const Case cases[] = {
+      {"version: 9.1\nSHADER_API_D3D11 1\n",
+       "bad.profile:2:1: error: expected 'version:', 'define:', 'tier1:'..'tier3:' or 'cginclude:' in compiler profile"},
+      {"version: 9.1\n  undefine: X\n",
+       "bad.profile:2:3: error: unknown line 'undefine:' in compiler profile (expected version, define, tier1..tier3 or cginclude)"},
+      {"version: 9.1\ntier4: X\n",
+       "bad.profile:2:1: error: unknown line 'tier4:' in compiler profile (expected version, define, tier1..tier3 or cginclude)"},
+      {"version: 9.1\ndefine:   1X 2\n",
+       "bad.profile:2:11: error: invalid macro name '1X': a macro name is a letter or '_' followed by letters, digits and '_'"},
+      {"version: 9.1\ndefine:\n", "bad.profile:2:8: error: expected a macro name after 'define:'"},
+      {"version: 9.1\ndefine: SHADER_TARGET 30\n",
+       "bad.profile:2:9: error: 'SHADER_TARGET' is set by the compiler from the shader and the options, not by a profile"},
+      {"version: 9.1\ndefine: A\ntier2: A 2\n", "bad.profile:3:8: error: macro 'A' is already defined at line 2"},
+      {"version: 9.1\nversion: 9.2\n",
+       "bad.profile:2:1: error: second 'version:' line (the first is line 1); a profile file describes one Unity version"},
+      {"version: five point four\n", "bad.profile:1:10: error: expected a version such as 5.4 after 'version:'"},
+      {"# only a comment\ndefine: A\n", "bad.profile:1:1: error: no 'version:' line: a profile names the Unity version it describes"},
+      {"version: 9.1\ncginclude: \"HLSLSupport.cginc\"\n",
+       "bad.profile:2:12: error: expected a file name, without quotes, after 'cginclude:'"},
+  };
+  for (const Case& c : cases) {
+    UnityProfileTable table;
+    DiagnosticList diagnostics;
+    EXPECT_FALSE(table.load(c.text, "bad.profile", diagnostics)) << c.text;
+    ASSERT_EQ(diagnostics.items().size(), 1u) << c.text;
+    EXPECT_EQ(texts(diagnostics)[0], c.diagnostic);
+    EXPECT_TRUE(table.profiles().empty());
+  }
+  // Different tiers may each define a macro.
+  UnityProfileTable table;
+  DiagnosticList diagnostics;
+  EXPECT_TRUE(table.load("version: 9.1\ntier1: A 1\ntier2: A 2\n", "ok.profile", diagnostics));
+}
+
+TEST(MacroEdits, DefineAndUndefineArguments) {
+  std::string error;
+  auto edit = parseDefineArgument("FOO", error);
+  ASSERT_TRUE(edit);
+  EXPECT_EQ(edit->text(), "-DFOO=1");
+  edit = parseDefineArgument("FOO=a=b", error);
+  ASSERT_TRUE(edit);
+  EXPECT_EQ(*edit->value, "a=b");
+  edit = parseDefineArgument("EMPTY=", error);
+  ASSERT_TRUE(edit);
+  EXPECT_EQ(edit->text(), "-DEMPTY=");
+  EXPECT_EQ(parseUndefineArgument("BAR", error)->text(), "-UBAR");
+  EXPECT_FALSE(parseDefineArgument("1X", error));
+  EXPECT_EQ(error, "-D '1X' is not a macro name: a letter or '_' followed by letters, digits and '_'");
+  EXPECT_FALSE(parseDefineArgument("=3", error));
+  EXPECT_EQ(error, "-D needs a macro name before '='");
+  EXPECT_FALSE(parseDefineArgument("", error));
+  EXPECT_EQ(error, "-D needs a macro name");
+  EXPECT_FALSE(parseUndefineArgument("A-B", error));
+  EXPECT_EQ(error, "-U 'A-B' is not a macro name: a letter or '_' followed by letters, digits and '_'");
+}
+
+// -D/-U come after the profile and the compiler's own macros; keywords last, always defined.
+TEST(MacroEdits, AppliedAfterTheProfileBeforeTheKeywords) {
+  pipeline::StageDefineInputs inputs;
+  inputs.colorSpace = scene::ColorSpace::Linear;
+  inputs.tier = 1;
+  inputs.keywords = {"POINT"};
+  inputs.edits = {{"UNITY_VERSION", std::string("999")}, {"SHADER_API_D3D11", std::nullopt},
+                  {"EXTRA", std::string("x y")}, {"POINT", std::nullopt}, {"EXTRA", std::nullopt},
+                  {"EXTRA", std::string("2")}};
+  std::vector<std::string> macros;
+  for (const auto& m : pipeline::unityPredefinedMacros(inputs)) macros.push_back(m.name + "=" + m.value);
+  EXPECT_EQ(macros, (std::vector<std::string>{"UNITY_VERSION=999", "SHADER_API_DESKTOP=1",
+                                              "UNITY_FORCE_CONCATENATE_MATRICES=1", "UNITY_SPECCUBE_BOX_PROJECTION=1",
+                                              "UNITY_SPECCUBE_BLENDING=1", "UNITY_ENABLE_REFLECTION_BUFFERS=1",
+                                              "UNITY_PBS_USE_BRDF3=1", "SHADER_TARGET=25", "SHADER_STAGE_VERTEX=1",
+                                              "EXTRA=2", "POINT=1"}));
+}
+
+const std::string kTutorial = "examples/tutorial/My First Lighting Shader.shader";
+const std::string kDefines = "tests/fixtures/compile/defines.shader";
+
+TEST(CliProfiles, UnknownVersionsBadTiersAndBadDefinesAreUsageErrors) {
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const std::string out = "/nonexistent/prism-out";
+  const Case cases[] = {
+      {{"compile", "--unity-version", "9.9", kTutorial, "-o", out},
+       "prism compile: unknown Unity version '9.9'; known versions: 2022.3, 5.4"},
+      {{"variants", "--unity-version=4", kTutorial}, "prism variants: unknown Unity version '4'; known versions: 2022.3, 5.4"},
+      {{"compile", "--tier", "4", kTutorial, "-o", out}, "prism compile: --tier is 1, 2 or 3, got '4'"},
+      {{"compile", "-D", "1X", kTutorial, "-o", out},
+       "prism compile: -D '1X' is not a macro name: a letter or '_' followed by letters, digits and '_'"},
+      {{"compile", "-D=3", kTutorial, "-o", out}, "prism compile: -D needs a macro name before '='"},
+      {{"collect", "-D", "", "examples/scenes/point-light.scene.json", "-o", out}, "prism collect: -D needs a macro name"},
+      {{"render", "-UA.B", "examples/scenes/point-light.scene.json", "-o", out},
+       "prism render: -U 'A.B' is not a macro name: a letter or '_' followed by letters, digits and '_'"},
+      {{"validate", "-D", "X-Y", kTutorial},
+       "prism validate: -D 'X-Y' is not a macro name: a letter or '_' followed by letters, digits and '_'"},
+      {{"variants", "-D", "=1", kTutorial}, "prism variants: -D needs a macro name before '='"},
+  };
+  for (const Case& c : cases) {
+    const auto r = runPrism(c.args);
+    EXPECT_EQ(r.exitCode, 2) << c.message;
+    EXPECT_EQ(r.err.substr(0, r.err.find('\n')), c.message);
+  }
+}
+
+TEST(CliProfiles, AProfileFileAddsAVersionAndABrokenOneIsAnInputError) {
+  TempDir dir;
+  const std::string good = dir.str() + "/mine.profile";
+  writeFile(good, "version: 1.0\ndefine: SHADER_API_D3D11\ntier3: UNITY_PBS_USE_BRDF2\n");
+  const auto r = runPrism({"compile", "--no-cache", "--unity-profile", good, "--unity-version", "1.0", kDefines, "-o",
+                           dir.str() + "/out"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto manifest = nlohmann::json::parse(readFileOrEmpty(dir.str() + "/out/defines.manifest.json"));
+  EXPECT_EQ(manifest["options"]["unity"]["version"], "1.0");
+  const std::string bad = dir.str() + "/bad.profile";
+  writeFile(bad, "version: 1.0\ndefine: 9LIVES\n");
+  const auto b = runPrism({"compile", "--unity-profile", bad, kDefines, "-o", dir.str() + "/out"});
+  EXPECT_EQ(b.exitCode, 1);
+  EXPECT_EQ(b.err, bad + ":2:9: error: invalid macro name '9LIVES': a macro name is a letter or '_' followed by "
+                         "letters, digits and '_'\n");
+}
+
+// A different -D compiles a different program and never hits the cache entry of another.
+TEST(CliProfiles, DefinesChangeTheResultAndTheCacheKey) {
+  TempDir dir;
+  const std::string cache = dir.str() + "/cache";
+  auto build = [&](const std::vector<std::string>& extra, const std::string& out) {
+    std::vector<std::string> args = {"compile", "--json", "--cache", cache, kDefines, "-o", dir.str() + "/" + out};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = runPrism(args);
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    const auto stats = nlohmann::json::parse(r.out);
+    const auto manifest = nlohmann::json::parse(readFileOrEmpty(dir.str() + "/" + out + "/defines.manifest.json"));
+    return std::make_pair(stats, manifest["passes"][0]["variants"][0]["fragment"].get<std::string>());
+  };
+  const auto [plain, plainBlob] = build({}, "plain");
+  EXPECT_EQ(plain["cacheHits"], 0);
+  const auto [tinted, tintedBlob] = build({"-DTINT=0.5"}, "tinted");
+  EXPECT_EQ(tinted["cacheHits"], 0);  // not even the vertex stage, which reads no TINT: the key names the -D
+  EXPECT_NE(tintedBlob, plainBlob);
+  const auto [again, againBlob] = build({"-DTINT=0.5"}, "again");
+  EXPECT_EQ(again["cacheHits"], 2);
+  EXPECT_EQ(againBlob, tintedBlob);
+  // -U of a profile macro changes the program too; the tier as well.
+  const auto [noApi, noApiBlob] = build({"-U", "SHADER_API_D3D11"}, "no-api");
+  EXPECT_NE(noApiBlob, plainBlob);
+  const auto [tier2, tier2Blob] = build({"--tier", "2"}, "tier2");
+  EXPECT_NE(tier2Blob, plainBlob);
+  EXPECT_EQ(tier2["cacheHits"], 0);
+}
+
+}  // namespace
+}  // namespace prism::test
