@@ -49,11 +49,14 @@ add_executable(prism_unit_tests
 target_link_libraries(prism_unit_tests PRIVATE prism_cli prism_runtime prism_reference prism_test_support GTest::gtest_main prism_warnings)
 gtest_discover_tests(prism_unit_tests DISCOVERY_TIMEOUT 60)
 # prism_add_shaders in this tree: the tutorial shader, stripped to the
-# variants of a collection, compiled by the build and linked into the unit
-# tests (unit/embedded_build_test.cpp).
+# variants of a collection, compiled by the build with a Unity version, tier
+# and defines, and linked into the unit tests (unit/embedded_build_test.cpp).
 prism_add_shaders(prism_unit_tests EMBED
   SHADERS "${PROJECT_SOURCE_DIR}/examples/tutorial/My First Lighting Shader.shader"
-  COLLECTION fixtures/cmake/point-and-spot.collection.json)
+  COLLECTION fixtures/cmake/point-and-spot.collection.json
+  UNITY_VERSION 5.4
+  TIER 2
+  DEFINES PRISM_EMBEDDED_BUILD "PRISM_BUILD_NOTE=a b")
 
 add_executable(prism_golden_tests golden/golden_test.cpp)
 target_link_libraries(prism_golden_tests PRIVATE prism_test_support GTest::gtest_main)

@@ -121,6 +121,8 @@ step "bad prism_add_shaders arguments are configure errors"
 check_bad_arguments "prism_add_shaders(game): OPTIMIZE is none, size or performance, got 'fast'" OPTIMIZE fast SHADERS a.shader
 check_bad_arguments "prism_add_shaders(game): SHADERS is missing: name at least one .shader file" OPTIMIZE size
 check_bad_arguments "prism_add_shaders(game): unknown arguments: SHADER" SHADER a.shader
+check_bad_arguments "prism_add_shaders(game): TIER is 1, 2 or 3, got '4'" TIER 4 SHADERS a.shader
+check_bad_arguments "prism_add_shaders(game): DEFINES takes NAME or NAME=VALUE with NAME a macro name, got '1X=2'" DEFINES 1X=2 SHADERS a.shader
 check_bad_arguments "prism_add_shaders(game): EMBED needs an executable or library to compile the shaders into, 'game' is UTILITY" EMBED SHADERS a.shader
 
 step "COMPONENTS compiler: a program compiles a shader with the installed shader library"

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -226,6 +227,42 @@ TEST(CliProfiles, DefinesChangeTheResultAndTheCacheKey) {
   const auto [tier2, tier2Blob] = build({"--tier", "2"}, "tier2");
   EXPECT_NE(tier2Blob, plainBlob);
   EXPECT_EQ(tier2["cacheHits"], 0);
+}
+
+}  // namespace
+}  // namespace prism::test
+
+namespace prism::test {
+namespace {
+
+// Unity's own include files (../shared/unity, or $PRISM_UNITY_SHADERS), when present.
+std::string unityCorpus() {
+  if (const char* dir = std::getenv("PRISM_UNITY_SHADERS")) return dir;
+  return (std::filesystem::path(sourceDir()) / "../shared/unity").lexically_normal().string();
+}
+
+// The tutorial compiles unmodified against each version's include folder with
+// that version's profile, without a single -D.
+TEST(UnityCorpus, TheTutorialCompilesAgainstUnitysOwnIncludes) {
+  const std::string corpus = unityCorpus();
+  if (!std::filesystem::is_directory(corpus)) GTEST_SKIP() << "no Unity corpus at " << corpus;
+  for (const auto& [version, folder] : {std::pair<std::string, std::string>{"5.4", "builtin_shaders-5.4.6f3"},
+                                        {"2022.3", "builtin_shaders-2022.3.62f1"}}) {
+    TempDir out;
+    const std::string includes = corpus + "/" + folder + "/CGIncludes";
+    const std::string depfile = out.str() + "/tutorial.d";
+    const auto r = runPrism({"compile", "--no-cache", "--json", "--unity-version", version, "-I", includes,
+                             "--depfile", depfile, "examples/tutorial/My First Lighting Shader.shader", "-o", out.str()});
+    ASSERT_EQ(r.exitCode, 0) << version << ":\n" << r.err;
+    EXPECT_EQ(r.err.find("error"), std::string::npos) << r.err;
+    EXPECT_EQ(nlohmann::json::parse(r.out)["variants"], 7) << version;
+    // Unity's includes were read, not the bundled library's (-I comes first).
+    const std::string read = readFileOrEmpty(depfile);
+    EXPECT_NE(read.find(std::filesystem::canonical(includes).string() + "/UnityPBSLighting.cginc"), std::string::npos) << read;
+    EXPECT_EQ(read.find("/shaderlib/"), std::string::npos) << read;
+    const auto manifest = nlohmann::json::parse(readFileOrEmpty(out.str() + "/My First Lighting Shader.manifest.json"));
+    EXPECT_EQ(manifest["options"]["unity"]["version"], version);
+  }
 }
 
 }  // namespace
