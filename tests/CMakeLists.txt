@@ -21,6 +21,7 @@ add_executable(prism_unit_tests
   unit/variants_test.cpp
   unit/stripping_test.cpp
   unit/shortcut_table_test.cpp
+  unit/unity_profile_test.cpp
   unit/lexer_test.cpp
   unit/pragma_scanner_test.cpp
   unit/parser_test.cpp
@@ -46,15 +47,19 @@ add_executable(prism_unit_tests
   unit/uniform_writer_test.cpp
   unit/reference_test.cpp
   unit/validation_report_test.cpp
+  unit/unity_compat_test.cpp
 )
 target_link_libraries(prism_unit_tests PRIVATE prism_cli prism_runtime prism_reference prism_test_support GTest::gtest_main prism_warnings)
 gtest_discover_tests(prism_unit_tests DISCOVERY_TIMEOUT 60)
 # prism_add_shaders in this tree: the tutorial shader, stripped to the
-# variants of a collection, compiled by the build and linked into the unit
-# tests (unit/embedded_build_test.cpp).
+# variants of a collection, compiled by the build with a Unity version, tier
+# and defines, and linked into the unit tests (unit/embedded_build_test.cpp).
 prism_add_shaders(prism_unit_tests EMBED
   SHADERS "${PROJECT_SOURCE_DIR}/examples/tutorial/My First Lighting Shader.shader"
-  COLLECTION fixtures/cmake/point-and-spot.collection.json)
+  COLLECTION fixtures/cmake/point-and-spot.collection.json
+  UNITY_VERSION 5.4
+  TIER 2
+  DEFINES PRISM_EMBEDDED_BUILD "PRISM_BUILD_NOTE=a b")
 
 add_executable(prism_golden_tests golden/golden_test.cpp)
 target_link_libraries(prism_golden_tests PRIVATE prism_test_support GTest::gtest_main)
@@ -114,13 +119,13 @@ add_executable(prism_shaderlib_tests shaderlib/shaderlib_test.cpp)
 target_link_libraries(prism_shaderlib_tests PRIVATE prism_compiler prism_runtime prism_test_support GTest::gtest_main prism_warnings)
 gtest_discover_tests(prism_shaderlib_tests TEST_PREFIX "shaderlib." DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS shaderlib)
+# Unity's built-in shaders (../shared/unity or $PRISM_UNITY_SHADERS; skipped without them).
+add_executable(prism_corpus_tests corpus/builtin_shaders_test.cpp corpus/unity_includes_test.cpp)
+target_link_libraries(prism_corpus_tests PRIVATE prism_scene prism_test_support GTest::gtest_main prism_warnings)
+gtest_discover_tests(prism_corpus_tests TEST_PREFIX "corpus." DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS corpus TIMEOUT 900)
 
 # The module graph of docs/ARCHITECTURE.md, checked on every #include.
 add_test(NAME architecture.module_graph
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/architecture/module_graph_test.sh ${PROJECT_SOURCE_DIR})
 
-# Unity's own include files and built-in shaders (../shared/unity, or
-# $PRISM_UNITY_SHADERS); every test skips when the corpus is absent.
-add_executable(prism_corpus_tests corpus/unity_includes_test.cpp)
-target_link_libraries(prism_corpus_tests PRIVATE prism_scene prism_test_support GTest::gtest_main)
-gtest_discover_tests(prism_corpus_tests TEST_PREFIX "corpus." DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
