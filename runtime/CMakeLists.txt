@@ -12,6 +12,7 @@ prism_library(runtime
     src/shader_library.cpp
     src/material_resolution.cpp
     src/unity_light_uniforms.cpp
+    src/engine_uniforms.cpp
     src/frame_plan.cpp
     src/uniform_writer.cpp
     src/descriptors.cpp

@@ -43,6 +43,15 @@ options:
 exit status: 0 success, 1 errors in the input or the render, 2 bad usage
 )";
 
+// What went on without stopping the frame: uniforms nobody sets, then the
+// validation layer's performance warnings.
+std::vector<std::string> warnings(const runtime::RenderResult& r) {
+  std::vector<std::string> out;
+  for (const runtime::PlanWarning& w : r.stats.uniformWarnings) out.push_back(w.message);
+  for (const std::string& m : r.validationWarnings) out.push_back("Vulkan validation: " + m);
+  return out;
+}
+
 nlohmann::ordered_json statsJson(const runtime::RenderResult& r) {
   const runtime::FrameStats& s = r.stats;
   nlohmann::ordered_json j;
@@ -60,6 +69,7 @@ nlohmann::ordered_json statsJson(const runtime::RenderResult& r) {
   j["lights"] = {{"pixel", s.lights.pixel}, {"vertex", s.lights.vertex}, {"sphericalHarmonics", s.lights.sphericalHarmonics}};
   j["fallbacks"] = s.fallbacks;
   j["validationMessages"] = r.validationMessages;
+  j["warnings"] = warnings(r);
   return j;
 }
 
@@ -99,6 +109,7 @@ void printStats(const runtime::RenderResult& r) {
               << (keywords.empty() ? "<no keywords defined>" : keywords) << " x" << u.draws << "\n";
   }
   for (const std::string& f : s.fallbacks) std::cout << "fallback: " << f << "\n";
+  for (const std::string& w : warnings(r)) std::cout << "warning: " << w << "\n";
 }
 
 const CommandSpec kCommand{
@@ -148,6 +159,9 @@ int runRenderCommand(const std::vector<std::string>& args) {
   if (result) {
     for (const std::string& message : result->validationMessages)
       diagnostics.error({parsed.positional[0], 0, 0}, "Vulkan validation: " + message);
+    for (const runtime::PlanWarning& w : result->stats.uniformWarnings) diagnostics.warning({w.file, 0, 0}, w.message);
+    for (const std::string& message : result->validationWarnings)
+      diagnostics.warning({parsed.positional[0], 0, 0}, "Vulkan validation: " + message);
     std::error_code ignored;
     if (frameDebug) std::filesystem::create_directories(*frameDebug, ignored);
     if (!diagnostics.hasErrors()) scene::writePng(result->image, output, diagnostics);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <set>
 
+#include "prism/runtime/engine_uniforms.h"
 #include "prism/runtime/material_resolution.h"
 #include "prism/runtime/unity_light_uniforms.h"
 
@@ -50,8 +51,8 @@ std::optional<FramePlan> planFrame(const scene::Scene& s, const std::vector<Mesh
                                    const PlanOptions& options, DiagnosticList& diagnostics) {
   FramePlan plan;
   const scene::Camera& camera = s.camera;
-  plan.view = scene::inverse(scene::trs(camera.position, camera.rotation, {1, 1, 1}));
-  plan.projection = scene::perspective(camera.fieldOfView, double(s.width) / s.height, camera.nearPlane, camera.farPlane);
+  plan.view = cameraView(s);
+  plan.projection = cameraProjection(s);
   const Mat4 viewProjection = plan.projection * plan.view;
   const int errorsBefore = diagnostics.errorCount();
   std::set<std::string> reportedMissing;
@@ -146,6 +147,7 @@ std::optional<FramePlan> planFrame(const scene::Scene& s, const std::vector<Mesh
     }
     std::vector<std::string> baseKeywords = object.material.keywords;
     baseKeywords.push_back("DIRECTIONAL");
+    if (s.fog.enabled) baseKeywords.push_back(scene::fogModeKeyword(s.fog.mode));
     if (!lit.vertex.empty()) baseKeywords.push_back("VERTEXLIGHT_ON");
     auto baseDraw = makeDraw(*base, baseKeywords);
     if (!baseDraw) continue;
@@ -175,6 +177,7 @@ std::optional<FramePlan> planFrame(const scene::Scene& s, const std::vector<Mesh
     for (const scene::WeightedLight& light : lit.additive) {
       std::vector<std::string> keywords = object.material.keywords;
       keywords.push_back(scene::lightKeyword(s.lights[light.light]));
+      if (s.fog.enabled) keywords.push_back(scene::fogModeKeyword(s.fog.mode));
       auto addDraw = makeDraw(*add, keywords);
       if (!addDraw) continue;
       addDraw->light = light;
@@ -186,6 +189,15 @@ std::optional<FramePlan> planFrame(const scene::Scene& s, const std::vector<Mesh
   }
   plan.batches = plan.draws.size();
   if (diagnostics.errorCount() > errorsBefore) return std::nullopt;
+
+  // Engine-set uniforms last: a batch's unity_ObjectToWorld is only final now.
+  const EngineUniformValues frame = frameUniforms(s);
+  TextureSizes sizes;
+  std::set<std::pair<std::string, std::string>> warned;  // (shader, uniform): once per shader
+  for (PlannedDraw& draw : plan.draws)
+    for (const UnknownUniform& unknown : completeEngineUniforms(s, frame, sizes, draw))
+      if (warned.insert({draw.shader, unknown.name}).second)
+        plan.uniformWarnings.push_back({draw.shader, unknownUniformWarning(draw.loaded->name, unknown)});
   return plan;
 }
 

@@ -10,6 +10,7 @@ void describeFrame(const scene::Scene& scene, const FramePlan& plan, FrameStats&
   stats.savedByBatching = plan.savedByBatching;
   stats.lights = plan.lights;
   stats.fallbacks = plan.fallbacks;
+  stats.uniformWarnings = plan.uniformWarnings;
   for (const PlannedDraw& draw : plan.draws) {
     const manifest::Variant& variant = draw.pass->variants[draw.variant];
     const std::string lightMode = draw.pass->lightMode.value_or("");

@@ -163,6 +163,7 @@ std::optional<RenderResult> Renderer::render(const scene::Scene& scene, const Re
     if (inspect) inspect(frame);
   });
   result.validationMessages = context.validationMessages();
+  result.validationWarnings = context.validationWarnings();
   context.clearValidationMessages();
   if (!ok) return std::nullopt;
   result.stats.device = context.deviceName();

@@ -4,6 +4,7 @@
 #include <optional>
 #include <vector>
 
+#include "prism/runtime/engine_uniforms.h"
 #include "prism/scene/color_space.h"
 #include "prism/scene/cube_image.h"
 #include "prism/scene/png.h"
@@ -15,6 +16,24 @@ namespace {
 scene::Image toLinear(scene::Image image) {
   for (size_t i = 0; i < image.pixels.size(); ++i)
     if (i % 4 != 3) image.pixels[i] = static_cast<float>(scene::srgbToLinear(image.pixels[i]));
+  return image;
+}
+
+// One face of the reflection probe (engine_uniforms.h), in Vulkan's cube face
+// order with its (s, t) to direction mapping.
+scene::Image probeFace(const scene::Scene& s, int face) {
+  constexpr int kSize = 32;
+  scene::Image image = scene::blankImage(kSize, kSize);
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      const double sc = 2 * (x + 0.5) / kSize - 1, tc = 2 * (y + 0.5) / kSize - 1;
+      const scene::Vec3 directions[6] = {{1, -tc, -sc}, {-1, -tc, sc}, {sc, 1, tc},
+                                         {sc, -1, -tc}, {sc, -tc, 1},  {-sc, -tc, -1}};
+      const scene::Vec3 c = probeRadiance(s, scene::normalize(directions[face]));
+      float* texel = &image.pixels[(static_cast<size_t>(y) * kSize + x) * 4];
+      texel[0] = static_cast<float>(c.x), texel[1] = static_cast<float>(c.y), texel[2] = static_cast<float>(c.z);
+      texel[3] = 1;
+    }
   return image;
 }
 
@@ -67,6 +86,9 @@ GpuTexture& TextureCache::get(const TextureSource& source) {
       for (const scene::Image& face : cube->faces) layers.push_back(face);
       break;
     }
+    case TextureSource::Kind::ReflectionProbe:
+      for (int face = 0; face < 6; ++face) layers.push_back(probeFace(scene_, face));
+      break;
   }
   const scene::Image& first = layers.front();
   std::vector<float> texels;

@@ -104,10 +104,15 @@ VkPhysicalDevice selectDevice(const std::vector<VkPhysicalDevice>& devices, cons
 }
 
 VKAPI_ATTR VkBool32 VKAPI_CALL onValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
-                                                   VkDebugUtilsMessageTypeFlagsEXT,
+                                                   VkDebugUtilsMessageTypeFlagsEXT type,
                                                    const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
-  const char* level = (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) ? "error: " : "warning: ";
-  static_cast<ValidationLog*>(user)->add(level + std::string(data && data->pMessage ? data->pMessage : ""));
+  const bool error = (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) != 0;
+  const bool performance = !error && (type & VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT) != 0 &&
+                           (type & VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT) == 0;
+  const std::string text = data && data->pMessage ? data->pMessage : "";
+  static_cast<ValidationLog*>(user)->add((error ? "error: " : "warning: ") + text,
+                                         performance ? ValidationLog::Kind::PerformanceWarning
+                                                     : ValidationLog::Kind::Failure);
   return VK_FALSE;  // never abort the call: the caller sees the same behaviour with and without validation
 }
 
@@ -177,9 +182,9 @@ bool guarded(DiagnosticList& diagnostics, const std::function<void()>& body) {
   }
 }
 
-void ValidationLog::add(std::string message) {
+void ValidationLog::add(std::string message, Kind kind) {
   std::lock_guard<std::mutex> lock(mutex_);
-  messages_.push_back(std::move(message));
+  (kind == Kind::PerformanceWarning ? performanceWarnings_ : messages_).push_back(std::move(message));
 }
 
 std::vector<std::string> ValidationLog::messages() const {
@@ -187,9 +192,15 @@ std::vector<std::string> ValidationLog::messages() const {
   return messages_;
 }
 
+std::vector<std::string> ValidationLog::performanceWarnings() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return performanceWarnings_;
+}
+
 void ValidationLog::clear() {
   std::lock_guard<std::mutex> lock(mutex_);
   messages_.clear();
+  performanceWarnings_.clear();
 }
 
 std::unique_ptr<Context> Context::create(const ContextOptions& options, DiagnosticList& diagnostics) {
@@ -379,6 +390,10 @@ void Context::submitAndWait(const std::function<void(VkCommandBuffer)>& record) 
 
 std::vector<std::string> Context::validationMessages() const {
   return validationLog_ ? validationLog_->messages() : std::vector<std::string>{};
+}
+
+std::vector<std::string> Context::validationWarnings() const {
+  return validationLog_ ? validationLog_->performanceWarnings() : std::vector<std::string>{};
 }
 
 void Context::clearValidationMessages() {

@@ -13,6 +13,19 @@
 
 namespace prism::scene {
 
+std::optional<ImageSize> pngSize(const std::string& path, DiagnosticList& diagnostics) {
+  const std::optional<std::string> file = readSourceFile(path, diagnostics);
+  if (!file) return std::nullopt;
+  int width = 0, height = 0, components = 0;
+  if (file->size() > static_cast<size_t>(INT_MAX) ||
+      !stbi_info_from_memory(reinterpret_cast<const stbi_uc*>(file->data()), static_cast<int>(file->size()), &width,
+                             &height, &components)) {
+    diagnostics.error({path, 0, 0}, "not a PNG file");
+    return std::nullopt;
+  }
+  return ImageSize{width, height};
+}
+
 std::optional<Image> loadPng(const std::string& path, DiagnosticList& diagnostics) {
   const SourceLocation at{path, 0, 0};
   const std::optional<std::string> file = readSourceFile(path, diagnostics);

@@ -233,7 +233,7 @@ std::optional<Scene> parseScene(const std::string& text, const std::string& path
   Scene scene;
   scene.file = path;
   if (!r.isObject(root, "")) return std::nullopt;
-  r.checkKeys(root, "", {"image", "colorSpace", "camera", "quality", "ambient", "materials", "objects", "lights"});
+  r.checkKeys(root, "", {"image", "colorSpace", "camera", "quality", "ambient", "time", "fog", "materials", "objects", "lights"});
   if (root.contains("image") && r.isObject(root["image"], "/image")) {
     r.checkKeys(root["image"], "/image", {"width", "height"});
     r.integer(root["image"], "width", "/image", scene.width, 1, 8192);
@@ -280,6 +280,32 @@ std::optional<Scene> parseScene(const std::string& text, const std::string& path
       scene.ambient.sky = sky;
     }
   }
+  if (root.contains("time") && r.isObject(root["time"], "/time")) {
+    const json& t = root["time"];
+    r.checkKeys(t, "/time", {"seconds", "delta"});
+    r.number(t, "seconds", "/time", scene.time.seconds, 0, 1e9);
+    r.number(t, "delta", "/time", scene.time.delta, 1e-6, 1e6);
+  }
+  if (root.contains("fog") && r.isObject(root["fog"], "/fog")) {
+    const json& f = root["fog"];
+    r.checkKeys(f, "/fog", {"enabled", "mode", "color", "density", "start", "end"});
+    scene.fog.enabled = true;
+    r.boolean(f, "enabled", "/fog", scene.fog.enabled);
+    std::string mode = "exp2";
+    r.string(f, "mode", "/fog", mode);
+    if (mode == "linear") scene.fog.mode = FogMode::Linear;
+    else if (mode == "exp") scene.fog.mode = FogMode::Exp;
+    else if (mode == "exp2") scene.fog.mode = FogMode::Exp2;
+    else r.error("/fog/mode", "unknown fog mode '" + mode + "' (linear, exp, exp2)");
+    if (f.contains("color")) {
+      const auto v = r.numbers(f["color"], "/fog/color", 3, 4);
+      if (v.size() >= 3) scene.fog.color = {v[0], v[1], v[2], v.size() == 4 ? v[3] : 1.0};
+    }
+    r.number(f, "density", "/fog", scene.fog.density, 0, 1e6);
+    r.number(f, "start", "/fog", scene.fog.start, -1e12, 1e12);
+    r.number(f, "end", "/fog", scene.fog.end, -1e12, 1e12);
+    if (scene.fog.end == scene.fog.start) r.error("/fog/end", "must differ from /fog/start");
+  }
   const json materials = root.contains("materials") ? root["materials"] : json::object();
   if (!materials.is_object()) r.error("/materials", "expected an object of named materials");
   if (root.contains("objects")) {
@@ -308,6 +334,15 @@ std::optional<Scene> parseScene(const std::string& text, const std::string& path
   }
   if (!r.ok()) return std::nullopt;
   return scene;
+}
+
+const char* fogModeKeyword(FogMode mode) {
+  switch (mode) {
+    case FogMode::Linear: return "FOG_LINEAR";
+    case FogMode::Exp: return "FOG_EXP";
+    case FogMode::Exp2: return "FOG_EXP2";
+  }
+  return "FOG_EXP2";
 }
 
 std::optional<Scene> loadScene(const std::string& path, DiagnosticList& diagnostics) {

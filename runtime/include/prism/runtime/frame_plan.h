@@ -46,6 +46,12 @@ struct LightingCounts {
   size_t pixel = 0, vertex = 0, sphericalHarmonics = 0;  // (object, light) pairs per mode
 };
 
+// A warning about the frame that does not stop it, at the file it concerns.
+struct PlanWarning {
+  std::string file;     // the shader's source path
+  std::string message;  // names the shader
+};
+
 struct FramePlan {
   scene::Mat4 view, projection;
   std::vector<PlannedDraw> draws;
@@ -55,6 +61,9 @@ struct FramePlan {
   size_t savedByBatching = 0;   // draws that batching removed
   LightingCounts lights;
   std::vector<std::string> fallbacks;  // "shader: pass ForwardAdd: asked POINT, drew DIRECTIONAL"
+  // Uniforms a shader declares that neither a material nor the engine sets
+  // (engine_uniforms.h), once per shader and name.
+  std::vector<PlanWarning> uniformWarnings;
 };
 
 struct PlanOptions {

@@ -69,6 +69,7 @@ struct FrameStats {
   std::vector<VariantUse> variantsUsed;
   LightingCounts lights;
   std::vector<std::string> fallbacks;
+  std::vector<PlanWarning> uniformWarnings;  // uniforms nobody sets (engine_uniforms.h)
   std::string device;
 };
 
@@ -76,7 +77,10 @@ struct RenderResult {
   scene::Image image;  // as the target holds it: gamma-space values, or linear for float targets
   FrameStats stats;
   std::vector<DrawInfo> draws;
-  std::vector<std::string> validationMessages;  // raised since the previous frame
+  // Raised since the previous frame: failures, and performance warnings
+  // (vk::ValidationLog says which is which).
+  std::vector<std::string> validationMessages;
+  std::vector<std::string> validationWarnings;
 };
 
 // A frame that has been drawn, to draw again while its resources live: frame

@@ -8,7 +8,7 @@
 namespace prism::runtime {
 
 struct TextureSource {
-  enum class Kind { File, Default, Falloff, DefaultSpotCookie, LightCookie2D, LightCookieCube };
+  enum class Kind { File, Default, Falloff, DefaultSpotCookie, LightCookie2D, LightCookieCube, ReflectionProbe };
   Kind kind = Kind::Default;
   std::string name;  // file path, default name ("white", ...), or the light's cookie path
   size_t light = 0;  // for light cookies: index into Scene::lights

@@ -50,15 +50,23 @@ bool guarded(DiagnosticList& diagnostics, const std::function<void()>& body);
 // Warning and error messages of the validation layer, thread-safe (the layer
 // may call back from any thread). Shared with the Context so that messages
 // raised while the Context is destroyed (leaked objects) can still be read.
+//
+// Two kinds: performance warnings (the layer's PERFORMANCE type below error
+// severity, e.g. UNASSIGNED-CoreValidation-Shader-OutputNotConsumed for a
+// vertex output the fragment stage does not read, which Unity's code often
+// writes) are only warnings; every other message (errors, and warnings of
+// the validation and general types) is a failure.
 class ValidationLog {
  public:
-  void add(std::string message);
-  std::vector<std::string> messages() const;
+  enum class Kind { Failure, PerformanceWarning };
+  void add(std::string message, Kind kind = Kind::Failure);
+  std::vector<std::string> messages() const;             // failures
+  std::vector<std::string> performanceWarnings() const;  // the rest
   void clear();
 
  private:
   mutable std::mutex mutex_;
-  std::vector<std::string> messages_;
+  std::vector<std::string> messages_, performanceWarnings_;
 };
 
 struct ContextOptions {
@@ -109,9 +117,10 @@ class Context {
   // call it; the pool and queue are never used unlocked.
   void submitAndWait(const std::function<void(VkCommandBuffer)>& record);
 
-  // Warning/error messages the validation layer reported so far (empty
-  // without validation).
+  // Messages the validation layer reported so far that are failures, and
+  // its performance warnings (ValidationLog); empty without validation.
   std::vector<std::string> validationMessages() const;
+  std::vector<std::string> validationWarnings() const;
   void clearValidationMessages();
   // The log itself, to read messages after the Context is gone; null without validation.
   std::shared_ptr<const ValidationLog> validationLog() const { return validationLog_; }

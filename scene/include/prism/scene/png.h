@@ -15,6 +15,12 @@ namespace prism::scene {
 // "cannot open file", "not a PNG file", "cannot decode PNG: <reason>".
 std::optional<Image> loadPng(const std::string& path, DiagnosticList& diagnostics);
 
+// Width and height from a PNG's header, without decoding it (for _X_TexelSize).
+struct ImageSize {
+  int width = 0, height = 0;
+};
+std::optional<ImageSize> pngSize(const std::string& path, DiagnosticList& diagnostics);
+
 // 8-bit RGBA PNG: each value clamped to [0, 1] (NaN → 0) and rounded,
 // round(v·255). Written to a temporary file beside `path`, then renamed.
 // So loadPng(writePng(img)) == img whenever img holds only values k/255.

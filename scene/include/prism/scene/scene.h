@@ -87,6 +87,27 @@ struct Ambient {
   double intensity = 1;
 };
 
+// Unity's Time: seconds since the level loaded and the last frame's duration
+// (for _Time, _SinTime, _CosTime, unity_DeltaTime).
+struct Time {
+  double seconds = 0;
+  double delta = 1.0 / 60;  // > 0
+};
+
+enum class FogMode { Linear, Exp, Exp2 };
+
+// Unity's RenderSettings fog. When `enabled`, every draw requests the mode's
+// keyword (FOG_LINEAR, FOG_EXP, FOG_EXP2), as Unity does for multi_compile_fog.
+struct Fog {
+  bool enabled = false;
+  FogMode mode = FogMode::Exp2;
+  scene::Vec4 color{0.5, 0.5, 0.5, 1};  // in the scene's colour space as written (sRGB values)
+  double density = 0.01;
+  double start = 0, end = 300;  // linear mode, world units from the camera
+};
+
+const char* fogModeKeyword(FogMode mode);  // "FOG_LINEAR", "FOG_EXP", "FOG_EXP2"
+
 struct Scene {
   std::string file;  // where it was loaded from
   int width = 512, height = 512;
@@ -95,6 +116,8 @@ struct Scene {
   int vertexLightCount = 4;  // 0..4 point lights per object as vertex lights; the rest go to the SH
   Camera camera;
   Ambient ambient;
+  Time time;
+  Fog fog;
   std::vector<Object> objects;
   std::vector<Light> lights;
 };
