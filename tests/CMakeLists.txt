@@ -42,6 +42,7 @@ add_executable(prism_unit_tests
   unit/lighting_test.cpp
   unit/vulkan_test.cpp
   unit/uniform_writer_test.cpp
+  unit/engine_uniforms_test.cpp
   unit/reference_test.cpp
   unit/validation_report_test.cpp
 )
