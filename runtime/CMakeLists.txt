@@ -13,6 +13,7 @@ prism_library(runtime
     src/material_resolution.cpp
     src/unity_light_uniforms.cpp
     src/engine_uniforms.cpp
+    src/uniform_reads.cpp
     src/frame_plan.cpp
     src/uniform_writer.cpp
     src/descriptors.cpp

@@ -441,22 +441,31 @@ std::vector<UnknownUniform> completeEngineUniforms(const scene::Scene& s, const 
     }
     return false;
   };
-  std::set<std::string> seen;
+  // Declared names in stage order, each once, and whether any stage reads it.
+  std::vector<std::pair<std::string, bool>> declared;  // (name, texture)
+  std::set<std::string> seen, read;
   for (const std::string* hash : {&variant.vertexBlob, &variant.fragmentBlob}) {
     auto blob = draw.loaded->blobs.find(*hash);
     if (hash->empty() || blob == draw.loaded->blobs.end()) continue;
+    read.insert(blob->second.reads.begin(), blob->second.reads.end());
     for (const UniformBuffer& block : blob->second.reflection.uniformBuffers)
       for (const BufferMember& member : block.members)
-        if (seen.insert(member.name).second && !fill(member.name)) unknown.push_back({member.name, false});
-    for (const TextureBinding& texture : blob->second.reflection.textures) {
-      if (!seen.insert(texture.name).second || draw.textures.count(texture.name)) continue;
-      if (texture.name == "unity_SpecCube0" || texture.name == "unity_SpecCube1")
-        draw.textures[texture.name] = {TextureSource::Kind::ReflectionProbe, "", 0, false};
-      else if (texture.name == "_ShadowMapTexture")
-        draw.textures[texture.name] = {TextureSource::Kind::Default, "white", 0, false};
-      else if (texture.name != "_LightTexture0" && texture.name != "_LightTextureB0")
-        unknown.push_back({texture.name, true});
+        if (seen.insert(member.name).second) declared.push_back({member.name, false});
+    for (const TextureBinding& texture : blob->second.reflection.textures)
+      if (seen.insert(texture.name).second) declared.push_back({texture.name, true});
+  }
+  for (const auto& [name, texture] : declared) {
+    if (!texture) {
+      if (!fill(name) && read.count(name)) unknown.push_back({name, false});
+      continue;
     }
+    if (draw.textures.count(name)) continue;
+    if (name == "unity_SpecCube0" || name == "unity_SpecCube1")
+      draw.textures[name] = {TextureSource::Kind::ReflectionProbe, "", 0, false};
+    else if (name == "_ShadowMapTexture")
+      draw.textures[name] = {TextureSource::Kind::Default, "white", 0, false};
+    else if (name != "_LightTexture0" && name != "_LightTextureB0" && read.count(name))
+      unknown.push_back({name, true});
   }
   return unknown;
 }

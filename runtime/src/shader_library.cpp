@@ -8,6 +8,7 @@
 #include "prism/manifest/content_hash.h"
 #include "prism/manifest/manifest_files.h"
 #include "prism/manifest/manifest_reader.h"
+#include "uniform_reads.h"
 #include "prism/runtime/shader_provider.h"
 
 namespace fs = std::filesystem;
@@ -29,7 +30,8 @@ std::optional<LoadedShader> loadManifestModel(manifest::Manifest&& manifest, con
       diagnostics.error({where, 0, 0}, "cannot load manifest: blob " + hash + " is missing or does not match its hash");
       return std::nullopt;
     }
-    shader.blobs[hash] = {std::move(*spirv), std::move(blob.reflection)};
+    std::set<std::string> reads = uniformsRead(*spirv, blob.reflection);
+    shader.blobs[hash] = {std::move(*spirv), std::move(blob.reflection), std::move(reads)};
   }
   return shader;
 }

@@ -112,6 +112,18 @@ TEST(EngineUniforms, TableValuesForAKnownCamera) {
   EXPECT_NEAR(l.at("unity_FogColor")[1], scene::srgbToLinear(0.5), 1e-12);
 }
 
+TEST(EngineUniforms, DocsListEveryNameOfTheTable) {
+  const std::string docs = readFileOrEmpty(std::string(sourceDir()) + "/docs/UNITY.md");
+  ASSERT_NE(docs.find("## Engine-set uniforms"), std::string::npos);
+  for (const runtime::EngineUniform& u : runtime::engineUniformTable())
+    EXPECT_NE(docs.find("| `" + std::string(u.name) + "` | " + u.meaning + " | " + u.value + " |"), std::string::npos)
+        << u.name << " is not in docs/UNITY.md's table as the code has it";
+  EXPECT_TRUE(runtime::isEngineUniform("unity_LightColor", {}));
+  EXPECT_TRUE(runtime::isEngineUniform("_MainTex_TexelSize", {"_MainTex"}));
+  EXPECT_FALSE(runtime::isEngineUniform("_Other_ST", {"_MainTex"}));
+  EXPECT_FALSE(runtime::isEngineUniform("_X_ST", {}));
+}
+
 // Every value of the shader's 16 pixels, computed from the table's formulas.
 std::vector<Vec4> expectedPixels(const scene::Scene& s) {
   const double t = s.time.seconds, dt = s.time.delta, w = s.width, h = s.height, n = s.camera.nearPlane,

@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -26,6 +27,9 @@ namespace prism::runtime {
 struct LoadedBlob {
   std::vector<uint32_t> spirv;
   StageReflection reflection;
+  // The uniform members and textures of `reflection` the code reads (a
+  // declared uniform may go unread: Unity's include files declare many).
+  std::set<std::string> reads;
 };
 
 struct LoadedShader {
