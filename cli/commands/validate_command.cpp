@@ -135,6 +135,7 @@ int runValidateCommand(const std::vector<std::string>& args) {
                   c.name.c_str(), c.metrics.maxSteps, c.metrics.meanSteps, c.metrics.psnr,
                   c.standardModel ? "" : "  (render checks)");
       for (const std::string& f : c.failures) std::printf("     %s\n", f.c_str());
+      for (const std::string& w : c.warnings) std::printf("     warning: %s\n", w.c_str());
     }
     std::printf("%s\n", report->passed() ? "validation passed" : "validation FAILED");
   }

@@ -363,10 +363,7 @@ EngineUniformValues objectUniforms(const scene::Scene& s, const Mat4& world) {
   u.matrices["glstate_matrix_modelview0"] = modelView;
   u.matrices["glstate_matrix_invtrans_modelview0"] = scene::transpose(scene::inverse(modelView));
   u.matrices["glstate_matrix_transpose_modelview0"] = scene::transpose(modelView);
-  const double det = world.at(0, 0) * (world.at(1, 1) * world.at(2, 2) - world.at(1, 2) * world.at(2, 1)) -
-                     world.at(0, 1) * (world.at(1, 0) * world.at(2, 2) - world.at(1, 2) * world.at(2, 0)) +
-                     world.at(0, 2) * (world.at(1, 0) * world.at(2, 1) - world.at(1, 1) * world.at(2, 0));
-  u.values["unity_WorldTransformParams"] = {0, 0, 0, det < 0 ? -1.0 : 1.0};
+  u.values["unity_WorldTransformParams"] = {0, 0, 0, scene::mirrors(world) ? -1.0 : 1.0};
   u.values["unity_LODFade"] = {1, 1, 0, 0};
   return u;
 }

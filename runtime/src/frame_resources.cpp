@@ -10,14 +10,6 @@ namespace {
 
 using scene::Mat4;
 
-// A transform with a negative determinant mirrors: its triangles wind the other way.
-bool mirrors(const Mat4& m) {
-  const double det = m.at(0, 0) * (m.at(1, 1) * m.at(2, 2) - m.at(1, 2) * m.at(2, 1)) -
-                     m.at(0, 1) * (m.at(1, 0) * m.at(2, 2) - m.at(1, 2) * m.at(2, 0)) +
-                     m.at(0, 2) * (m.at(1, 0) * m.at(2, 1) - m.at(1, 1) * m.at(2, 0));
-  return det < 0;
-}
-
 vk::DescriptorPool createPool(VkDevice device, size_t drawCount) {
   const uint32_t draws = static_cast<uint32_t>(std::max<size_t>(drawCount, 1));
   const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 4 * draws + 2},
@@ -53,7 +45,7 @@ FrameResources::FrameResources(vk::Context& context, const scene::Scene& scene, 
     const PlannedDraw& draw = plan.draws[i];
     BoundDraw b;
     b.program = &pipelines.program(*draw.loaded, draw.pass->variants[draw.variant]);
-    const bool mirrored = draw.objects.size() == 1 && mirrors(scene.objects[draw.objects[0]].localToWorld());
+    const bool mirrored = draw.objects.size() == 1 && scene::mirrors(scene.objects[draw.objects[0]].localToWorld());
     b.pipeline = pipelines.pipeline(*b.program, draw.state, mirrored, target);
     b.mesh = &meshFor(draw, i);
     b.sets = allocateSets(device, pool_.handle(), b.program->setLayouts());

@@ -33,6 +33,13 @@ Mat4 perspective(double verticalFovDegrees, double aspect, double nearPlane, dou
   return r;
 }
 
+bool mirrors(const Mat4& m) {
+  const double det = m.at(0, 0) * (m.at(1, 1) * m.at(2, 2) - m.at(1, 2) * m.at(2, 1)) -
+                     m.at(0, 1) * (m.at(1, 0) * m.at(2, 2) - m.at(1, 2) * m.at(2, 0)) +
+                     m.at(0, 2) * (m.at(1, 0) * m.at(2, 1) - m.at(1, 1) * m.at(2, 0));
+  return det < 0;
+}
+
 Mat4 inverse(const Mat4& a) {
   // Gauss-Jordan with partial pivoting on a copy.
   double m[4][8];

@@ -43,6 +43,8 @@ ValidationReport sampleReport() {
   checks.colorSpace = scene::ColorSpace::Gamma;
   checks.variants = {{"Unlit", 0, "ForwardBase", {}}};
   checks.metrics.psnr = std::numeric_limits<double>::infinity();
+  checks.warnings = {"shader 'Unlit' reads uniform '_Foo', which is neither a material property nor set by the engine "
+                     "(docs/UNITY.md): it stays 0"};
   r.cases = {pass, fail, checks};
   r.skipped = {{{"Custom/Shader", 2, "ShadowCaster", {}}, "LightMode 'ShadowCaster' is not drawn by the forward renderer"}};
   return r;

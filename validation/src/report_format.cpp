@@ -69,9 +69,10 @@ std::string reportMarkdown(const ValidationReport& r) {
            std::to_string(m.pixels - m.compared) + " | " + (c.passed() ? "pass" : "FAIL") + " |\n";
   }
   for (const ValidationCase& c : r.cases) {
-    if (c.passed()) continue;
-    out += "\n## " + c.name + " failed\n\n";
+    if (c.passed() && c.warnings.empty()) continue;
+    out += "\n## " + c.name + (c.passed() ? " passed with warnings" : " failed") + "\n\n";
     for (const std::string& f : c.failures) out += "- " + f + "\n";
+    for (const std::string& w : c.warnings) out += "- warning: " + w + "\n";
   }
   if (!r.skipped.empty()) {
     out += "\n## Not exercised\n\n";
@@ -102,6 +103,7 @@ std::string reportHtml(const ValidationReport& r) {
            (c.standardModel ? "judged by the reference" : "render checks only") + "<br>";
     out += c.passed() ? "<b>pass</b>" : "<b class=\"fail\">FAIL</b>";
     for (const std::string& f : c.failures) out += "<br><span class=\"fail\">" + htmlEscape(f) + "</span>";
+    for (const std::string& w : c.warnings) out += "<br>warning: " + htmlEscape(w);
     out += "</td></tr>\n";
   }
   out += "</table>\n</body></html>\n";
@@ -125,6 +127,7 @@ std::string reportJson(const ValidationReport& r) {
                      {"judgedBy", c.standardModel ? "reference" : "render checks"},
                      {"passed", c.passed()},
                      {"failures", c.failures},
+                     {"warnings", c.warnings},
                      {"maxSteps", m.maxSteps},
                      {"meanSteps", m.meanSteps},
                      {"maxLinear", m.maxLinear},

@@ -136,6 +136,8 @@ ValidationCase Validator::runCase(const scene::Scene& scene, const std::string& 
     if (d.severity == Severity::Error) c.failures.push_back("render: " + d.message);
   if (!gpu) return c;
   for (const std::string& m : gpu->validationMessages) c.failures.push_back("Vulkan validation: " + m);
+  for (const runtime::PlanWarning& w : gpu->stats.uniformWarnings) c.warnings.push_back(w.message);
+  for (const std::string& m : gpu->validationWarnings) c.warnings.push_back("Vulkan validation: " + m);
 
   // The frame must have drawn the variant it was built for, exactly.
   if (target) {

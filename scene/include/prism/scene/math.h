@@ -86,6 +86,9 @@ inline Mat4 transpose(const Mat4& a) {
   return r;
 }
 
+// True when the upper 3x3 has a negative determinant: the transform mirrors,
+// so its triangles wind the other way (and Unity's unity_WorldTransformParams.w is −1).
+bool mirrors(const Mat4& m);
 Mat4 inverse(const Mat4& a);  // general 4x4 (cofactors); a must be invertible
 
 inline Mat4 translation(Vec3 t) {

@@ -36,6 +36,8 @@ struct ValidationCase {
   reference::ComparisonMetrics metrics;
   size_t coveredPixels = 0;         // pixels the reference sees an object in
   std::vector<std::string> failures;
+  // What does not fail a case: uniforms nobody sets, the validation layer's performance warnings.
+  std::vector<std::string> warnings;
   scene::Image gpu, reference, heatMap;    // display images (values 0..1) for the report
 
   bool passed() const { return failures.empty(); }
