@@ -112,6 +112,32 @@ TEST(EngineUniforms, TableValuesForAKnownCamera) {
   EXPECT_NEAR(l.at("unity_FogColor")[1], scene::srgbToLinear(0.5), 1e-12);
 }
 
+TEST(EngineUniforms, SceneTimeAndFogAreReadWithLocatedErrors) {
+  DiagnosticList d;
+  auto s = scene::parseScene(R"({"time": {"seconds": 3.5, "delta": 0.02},
+                                 "fog": {"mode": "exp", "color": [1, 0, 0], "density": 0.5}})",
+                             "t.scene.json", d);
+  ASSERT_TRUE(s) << messages(d);
+  EXPECT_EQ(s->time.seconds, 3.5);
+  EXPECT_EQ(s->time.delta, 0.02);
+  EXPECT_TRUE(s->fog.enabled);
+  EXPECT_EQ(s->fog.mode, scene::FogMode::Exp);
+  EXPECT_EQ(s->fog.color.w, 1);
+  EXPECT_EQ(s->fog.end, 300);  // Unity's default
+  auto defaults = scene::parseScene("{}", "t.scene.json", d);
+  ASSERT_TRUE(defaults);
+  EXPECT_FALSE(defaults->fog.enabled);
+  EXPECT_EQ(defaults->fog.mode, scene::FogMode::Exp2);
+
+  d = {};
+  EXPECT_FALSE(scene::parseScene(R"({"time": {"delta": 0}, "fog": {"mode": "fast", "start": 5, "end": 5}})",
+                                 "t.scene.json", d));
+  EXPECT_EQ(messages(d),
+            "t.scene.json: error: /time/delta: must be between 1e-06 and 1e+06, got 0\n"
+            "t.scene.json: error: /fog/mode: unknown fog mode 'fast' (linear, exp, exp2)\n"
+            "t.scene.json: error: /fog/end: must differ from /fog/start\n");
+}
+
 TEST(EngineUniforms, DocsListEveryNameOfTheTable) {
   const std::string docs = readFileOrEmpty(std::string(sourceDir()) + "/docs/UNITY.md");
   ASSERT_NE(docs.find("## Engine-set uniforms"), std::string::npos);
