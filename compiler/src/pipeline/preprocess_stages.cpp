@@ -14,17 +14,10 @@ std::vector<std::optional<std::string>> preprocessStages(const PreprocessInputs&
   parallelFor(inputs.jobs.size(), inputs.threads, [&](size_t i) {
     const StageJob& job = inputs.jobs[i];
     const PassProgram& program = *inputs.shader.programs[job.key.pass];
-<<<<<<< HEAD
-    const StageSource source{job.key.stage, program.entryPoint(job.key.stage), program.text, job.preamble,
-                             inputs.path};
-    preprocessed[i] = preprocessStage(source, inputs.includes, files, problems[i]);
-    if (preprocessed[i]) *preprocessed[i] = dropUnreachedOptionalDeclarations(*preprocessed[i], source.entryPoint);
-=======
     const StageSource source{job.key.stage, program.entryPoint(job.key.stage), program.text,
                              glslangCompatPreamble() + job.preamble, inputs.path};
     if (std::optional<std::string> text = preprocessStage(source, inputs.includes, files, problems[i]))
-      preprocessed[i] = privatizeAssignedUniforms(*text);
->>>>>>> gaps
+      preprocessed[i] = privatizeAssignedUniforms(dropUnreachedOptionalDeclarations(*text, source.entryPoint));
   });
   ReportedOnce reported;
   for (size_t i = 0; i < inputs.jobs.size(); ++i) {
