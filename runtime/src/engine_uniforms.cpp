@@ -36,7 +36,7 @@ const std::vector<EngineUniform> kTable = {
     {"unity_LODFade", "LOD cross-fade (no LOD groups)", "(1, 1, 0, 0)"},
     // camera
     {"_WorldSpaceCameraPos", "camera position, world space", "camera.position"},
-    {"_ProjectionParams", "(flip, near, far, 1/far)", "(−1, near, far, 1/far): clip y points down, as a flipped projection"},
+    {"_ProjectionParams", "(flip, near, far, 1/far)", "(1, near, far, 1/far): not flipped; clip y points down, as the target's rows"},
     {"_ScreenParams", "target size", "(w, h, 1 + 1/w, 1 + 1/h)"},
     {"_ZBufferParams", "depth linearisation (depth 0 at near, 1 at far)",
      "(1 − far/near, far/near, (1 − far/near)/far, (far/near)/far)"},
@@ -131,6 +131,12 @@ const std::vector<EngineUniform> kTable = {
     {"unity_DynamicLightmapST", "dynamic lightmap tiling (no lightmaps)", "(1, 1, 0, 0)"},
     {"unity_Lightmap_HDR", "lightmap decoding (no lightmaps)", "(1, 1, 0, 0)"},
     {"unity_DynamicLightmap_HDR", "dynamic lightmap decoding (no lightmaps)", "(1, 1, 0, 0)"},
+    {"unity_Lightmap", "lightmap (texture; no lightmaps)", "black"},
+    {"unity_LightmapInd", "directional lightmap (texture; no lightmaps)", "black"},
+    {"unity_DynamicLightmap", "dynamic lightmap (texture; no lightmaps)", "black"},
+    {"unity_DynamicDirectionality", "dynamic directionality (texture; no lightmaps)", "black"},
+    {"unity_DynamicNormal", "dynamic normals (texture; no lightmaps)", "black"},
+    {"unity_ShadowMask", "baked shadow mask (texture; none)", "white: nothing occluded"},
     {"unity_ProbeVolumeParams", "light probe proxy volume: x = 0, off", "0"},
     {"unity_ProbeVolumeWorldToObject", "light probe proxy volume", "identity"},
     {"unity_ProbeVolumeSizeInv", "light probe proxy volume", "0"},
@@ -288,7 +294,7 @@ EngineUniformValues frameUniforms(const scene::Scene& s) {
   m["unity_WorldToCamera"] = cameraView(s);
   m["unity_CameraToWorld"] = cameraToWorld(s);
   v["_WorldSpaceCameraPos"] = {c.position.x, c.position.y, c.position.z};
-  v["_ProjectionParams"] = {-1, n, f, 1 / f};
+  v["_ProjectionParams"] = {1, n, f, 1 / f};
   v["_ScreenParams"] = {w, h, 1 + 1 / w, 1 + 1 / h};
   v["_ZBufferParams"] = {1 - f / n, f / n, (1 - f / n) / f, (f / n) / f};
   v["unity_OrthoParams"] = {5 * w / h, 5, 0, 0};
@@ -459,8 +465,10 @@ std::vector<UnknownUniform> completeEngineUniforms(const scene::Scene& s, const 
     if (draw.textures.count(name)) continue;
     if (name == "unity_SpecCube0" || name == "unity_SpecCube1")
       draw.textures[name] = {TextureSource::Kind::ReflectionProbe, "", 0, false};
-    else if (name == "_ShadowMapTexture")
+    else if (name == "_ShadowMapTexture" || name == "unity_ShadowMask")
       draw.textures[name] = {TextureSource::Kind::Default, "white", 0, false};
+    else if (name.rfind("unity_Lightmap", 0) == 0 || name.rfind("unity_Dynamic", 0) == 0)
+      draw.textures[name] = {TextureSource::Kind::Default, "black", 0, false};
     else if (name != "_LightTexture0" && name != "_LightTextureB0" && read.count(name))
       unknown.push_back({name, true});
   }

@@ -67,7 +67,7 @@ TEST(EngineUniforms, TableValuesForAKnownCamera) {
   expectNear(v.at("_CosTime"), {std::cos(0.25), std::cos(0.5), std::cos(1.0), std::cos(2.0)});
   expectNear(v.at("unity_DeltaTime"), {0.05, 20, 0.05, 20});
   expectNear(v.at("_ScreenParams"), {16, 1, 1 + 1.0 / 16, 2});
-  expectNear(v.at("_ProjectionParams"), {-1, 0.5, 20, 0.05});
+  expectNear(v.at("_ProjectionParams"), {1, 0.5, 20, 0.05});
   expectNear(v.at("_ZBufferParams"), {-39, 40, -39.0 / 20, 2});
   expectNear(v.at("_WorldSpaceCameraPos"), {1, 2, -4});
   expectNear(v.at("unity_FogColor"), {0.25, 0.5, 0.75, 1});
@@ -167,7 +167,7 @@ std::vector<Vec4> expectedPixels(const scene::Scene& s) {
       {std::cos(t / 8) * 0.5 + 0.5, std::cos(t / 4) * 0.5 + 0.5, std::cos(t / 2) * 0.5 + 0.5, std::cos(t) * 0.5 + 0.5},
       {dt, 1 / dt / 40, dt, 1 / dt / 40},
       {w / 32, h / 2, (1 + 1 / w) / 2, (1 + 1 / h) / 4},
-      {-1 * 0.5 + 0.5, n, f / 40, 1 / f * 10},
+      {1 * 0.5 + 0.5, n, f / 40, 1 / f * 10},
       {(1 - f / n) / -80, (f / n) / 80, (1 - f / n) / f * -0.25, (f / n) / f * 0.25},
       {s.fog.color.x, s.fog.color.y, s.fog.color.z, s.fog.color.w},
       {s.fog.density / std::sqrt(ln2), s.fog.density / ln2, -1 / (s.fog.end - s.fog.start) * -4,
