@@ -27,6 +27,7 @@ prism_library(compiler
     src/depfile.cpp
     src/source_files.cpp
     src/program_pragmas.cpp
+    src/pragma_conditions.cpp
     src/glslang_frontend.cpp
     src/spirv_tools.cpp
     src/reflection.cpp

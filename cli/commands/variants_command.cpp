@@ -72,7 +72,9 @@ int runVariantsCommand(const std::vector<std::string>& args) {
   options.expansion = expansion;
   options.shortcuts = &shortcuts;
   SourceFileCache files;
-  const IncludeContext includes{options.includes, files, true};
+  // -D/-U and the profile decide which pragmas inside #if count, as when compiling.
+  const std::vector<std::pair<std::string, std::string>> macros = pragmaMacros(options);
+  const IncludeContext includes{options.includes, files, true, &macros};
 
   // The scenes' variants, by the renderer's own selection.
   std::optional<VariantCollection> sceneUse;

@@ -10,6 +10,13 @@ const UnityProfile& unityProfileOf(const CompileOptions& options) {
   return options.unityProfile ? *options.unityProfile : *UnityProfileTable::builtin().find(kDefaultUnityVersion);
 }
 
+std::vector<std::pair<std::string, std::string>> pragmaMacros(const CompileOptions& options) {
+  std::vector<std::pair<std::string, std::string>> macros = unityProfileOf(options).macrosFor(options.tier);
+  if (options.colorSpace == scene::ColorSpace::Gamma) macros.emplace_back("UNITY_COLORSPACE_GAMMA", "1");
+  for (const MacroEdit& edit : options.macroEdits) applyMacroEdit(macros, edit);
+  return macros;
+}
+
 std::vector<std::string> macroKeyFields(const CompileOptions& options) {
   const UnityProfile& profile = unityProfileOf(options);
   std::vector<std::string> fields = {"unity " + profile.version + " tier " + std::to_string(options.tier) + " profile " +

@@ -2,6 +2,7 @@
 
 #include <set>
 
+#include "prism/compiler/pragma_conditions.h"
 #include "prism/compiler/shaderlab/pragma_scanner.h"
 
 namespace prism {
@@ -13,6 +14,7 @@ struct Walk {
   std::set<std::string> visited;
   std::vector<std::string> chain;  // the files being read, outermost first
   std::vector<variants::Pragma> pragmas;
+  std::optional<PragmaConditions> conditions;
 
   std::string chainText(const std::string& last) const {
     std::string text;
@@ -22,7 +24,13 @@ struct Walk {
 
   void scan(const shaderlab::SourceChunk& chunk) {
     for (shaderlab::Directive& directive : shaderlab::scanDirectives(chunk)) {
-      if (directive.kind == shaderlab::Directive::Kind::Pragma) {
+      using Kind = shaderlab::Directive::Kind;
+      if (directive.kind == Kind::Conditional || directive.kind == Kind::Define) {
+        if (conditions) conditions->apply(directive);
+        continue;
+      }
+      if (conditions && !conditions->active()) continue;
+      if (directive.kind == Kind::Pragma) {
         pragmas.push_back(std::move(directive.pragma));
         continue;
       }
@@ -56,7 +64,8 @@ struct Walk {
 
 std::vector<variants::Pragma> collectProgramPragmas(const shaderlab::Program& program, const IncludeContext& context,
                                                     DiagnosticList& diagnostics) {
-  Walk walk{context, diagnostics, {}, {}, {}};
+  Walk walk{context, diagnostics, {}, {}, {}, std::nullopt};
+  if (context.macros) walk.conditions.emplace(*context.macros);
   for (const shaderlab::SourceChunk& chunk : program.chunks) {
     walk.chain = {chunk.start.file};
     walk.scan(chunk);

@@ -1,5 +1,6 @@
 #include "prism/compiler/shader_variants.h"
 
+#include "prism/compiler/pipeline/unity_defines.h"
 #include "prism/variants/keyword_pragmas.h"
 
 namespace prism {
@@ -18,8 +19,18 @@ std::vector<PassVariants> expandShaderVariants(const shaderlab::Shader& shader,
       entry.index = result.size();
       if (pass.program) {
         entry.snippet = snippet++;
-        entry.pragmas =
-            includes ? collectProgramPragmas(*pass.program, *includes, diagnostics) : pass.program->pragmas;
+        if (includes && includes->macros) {
+          // The pass's UNITY_PASS_* is known too, as when the pass is compiled.
+          std::vector<std::pair<std::string, std::string>> macros = *includes->macros;
+          if (const std::string* lightMode = shaderlab::findTag(pass.tags, "LightMode"))
+            macros.emplace_back(pipeline::passMacroName(*lightMode), "1");
+          IncludeContext forPass = *includes;
+          forPass.macros = &macros;
+          entry.pragmas = collectProgramPragmas(*pass.program, forPass, diagnostics);
+        } else {
+          entry.pragmas =
+              includes ? collectProgramPragmas(*pass.program, *includes, diagnostics) : pass.program->pragmas;
+        }
         const variants::KeywordPragmas pragmas = variants::collectKeywordPragmas(entry.pragmas, shortcuts, diagnostics);
         entry.variants = variants::expandVariants(pragmas, options, pass.program->location, diagnostics,
                                                   options.onlyFor ? options.onlyFor(entry.index) : nullptr);

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "prism/compiler/pipeline/unity_defines.h"
+#include "prism/compiler/pragma_conditions.h"
 #include "prism/compiler/unity_profile.h"
 #include "run_command.h"
 #include "temp_dir.h"
@@ -263,6 +264,54 @@ TEST(UnityCorpus, TheTutorialCompilesAgainstUnitysOwnIncludes) {
     const auto manifest = nlohmann::json::parse(readFileOrEmpty(out.str() + "/My First Lighting Shader.manifest.json"));
     EXPECT_EQ(manifest["options"]["unity"]["version"], version);
   }
+}
+
+}  // namespace
+}  // namespace prism::test
+
+namespace prism::test {
+namespace {
+
+TEST(PragmaConditions, EvaluatesIntegerExpressionsWithTheMacros) {
+  PragmaConditions c({{"UNITY_VERSION", "546"}, {"ONE", "1"}, {"ALIAS", "ONE + 1"}, {"EMPTY", ""}});
+  EXPECT_EQ(c.evaluate("UNITY_VERSION >= 540 && defined(ONE)"), 1);
+  EXPECT_EQ(c.evaluate("defined ONE && !defined(TWO)"), 1);
+  EXPECT_EQ(c.evaluate("ALIAS * 3 == 6 ? 7 : 8"), 7);
+  EXPECT_EQ(c.evaluate("UNKNOWN || (0x10 >> 4) - 1"), 0);
+  EXPECT_EQ(c.evaluate("1 << 2 | 1"), 5);
+  EXPECT_EQ(c.evaluate("1.5 > 1"), std::nullopt);  // floating point: unreadable
+  EXPECT_EQ(c.evaluate("F(1)"), std::nullopt);     // function-like
+  EXPECT_EQ(c.evaluate("EMPTY"), std::nullopt);
+  EXPECT_EQ(c.evaluate("1 / 0"), std::nullopt);
+}
+
+// Which multi_compile lines of the fixture count, as `prism variants --json` lists their options.
+std::vector<std::string> countedSets(const std::vector<std::string>& extra) {
+  std::vector<std::string> args = {"variants", "--json"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  args.push_back("tests/fixtures/compile/conditional-pragmas.shader");
+  const auto r = runPrism(args);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  const nlohmann::json report = nlohmann::json::parse(r.out);
+  std::vector<std::string> sets;
+  for (const auto& set : report["passes"][0]["keywordSets"]) sets.push_back(set["options"].back());
+  return sets;
+}
+
+TEST(PragmaConditions, PragmasInsideConditionalsFollowTheProfileAndDefines) {
+  EXPECT_EQ(countedSets({}), (std::vector<std::string>{"OLD_ONLY", "UNREADABLE_KEPT", "UNREADABLE_ELSE_KEPT"}));
+  EXPECT_EQ(countedSets({"-DEXTRA_FOG"}),
+            (std::vector<std::string>{"FOG_EXP2", "OLD_ONLY", "UNREADABLE_KEPT", "UNREADABLE_ELSE_KEPT"}));
+  EXPECT_EQ(countedSets({"--unity-version", "2022.3"}),
+            (std::vector<std::string>{"NEW_ONLY", "UNREADABLE_KEPT", "UNREADABLE_ELSE_KEPT"}));
+  EXPECT_EQ(countedSets({"-U", "SHADER_API_D3D11"}),
+            (std::vector<std::string>{"NEVER", "UNREADABLE_KEPT", "UNREADABLE_ELSE_KEPT"}));
+  // prism compile expands the same way.
+  TempDir out;
+  const auto r = runPrism({"compile", "--no-cache", "--json", "-DEXTRA_FOG", "tests/fixtures/compile/conditional-pragmas.shader",
+                           "-o", out.str()});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["variants"], 4 * 2 * 2 * 2);
 }
 
 }  // namespace

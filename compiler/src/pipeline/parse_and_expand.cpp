@@ -18,7 +18,8 @@ std::optional<ExpandedShader> parseAndExpand(const std::string& path, const Comp
   if (!shader || diagnostics.hasErrors()) return std::nullopt;
   ExpandedShader out;
   out.ast = std::make_unique<shaderlab::Shader>(std::move(*shader));
-  const IncludeContext includes{options.includes, files, false};
+  const std::vector<std::pair<std::string, std::string>> macros = pragmaMacros(options);
+  const IncludeContext includes{options.includes, files, false, &macros};
   // With a collection, a pass too large to expand builds only what is collected for it.
   variants::ExpansionOptions expansion = options.expansion;
   std::map<size_t, std::vector<std::vector<std::string>>> wanted;

@@ -11,6 +11,8 @@ std::string upper(std::string text) {
 
 }  // namespace
 
+std::string passMacroName(const std::string& lightMode) { return "UNITY_PASS_" + upper(lightMode); }
+
 std::string shaderTargetNumber(const std::string& target) {
   std::string digits;
   for (char c : target)
@@ -27,7 +29,7 @@ std::vector<PredefinedMacro> unityPredefinedMacros(const StageDefineInputs& inpu
   if (inputs.colorSpace == scene::ColorSpace::Gamma) defined.emplace_back("UNITY_COLORSPACE_GAMMA", "1");
   if (inputs.halfPrecision) defined.emplace_back("PRISM_HALF_PRECISION", "1");
   defined.emplace_back(inputs.stage == ShaderStage::Vertex ? "SHADER_STAGE_VERTEX" : "SHADER_STAGE_FRAGMENT", "1");
-  if (inputs.lightMode) defined.emplace_back("UNITY_PASS_" + upper(*inputs.lightMode), "1");
+  if (inputs.lightMode) defined.emplace_back(passMacroName(*inputs.lightMode), "1");
   for (const MacroEdit& edit : inputs.edits) applyMacroEdit(defined, edit);
   // A keyword is the variant's identity: it is defined whatever -D/-U said.
   for (const std::string& keyword : inputs.keywords) applyMacroEdit(defined, {keyword, std::string("1")});

@@ -105,6 +105,13 @@ std::vector<Directive> scanDirectives(const SourceChunk& chunk) {
           directive.pragma.arguments.push_back({std::move(word), at(wordStart)});
         }
         if (!directive.pragma.name.empty()) directives.push_back(std::move(directive));
+      } else if (keyword == "if" || keyword == "ifdef" || keyword == "ifndef" || keyword == "elif" ||
+                 keyword == "else" || keyword == "endif" || keyword == "define" || keyword == "undef") {
+        skipBlanks();
+        directive.kind = keyword == "define" || keyword == "undef" ? Directive::Kind::Define : Directive::Kind::Conditional;
+        directive.keyword = keyword;
+        directive.rest = t.substr(i, lineEnd - i);
+        directives.push_back(std::move(directive));
       } else if (keyword == "include") {
         skipBlanks();
         const char open = i < lineEnd ? t[i] : '\0';

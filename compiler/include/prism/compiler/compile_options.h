@@ -51,6 +51,11 @@ const variants::ShortcutTable& shortcutTableOf(const CompileOptions& options);
 // The Unity profile the options name, else the built-in default (5.4).
 const UnityProfile& unityProfileOf(const CompileOptions& options);
 
+// The macros known before any variant exists, for evaluating the conditionals
+// around pragmas (IncludeContext::macros): the profile's for the tier,
+// UNITY_COLORSPACE_GAMMA, then the -D/-U edits. UNITY_PASS_* is added per pass.
+std::vector<std::pair<std::string, std::string>> pragmaMacros(const CompileOptions& options);
+
 // The fields of cache keys and build stamps that the profile, tier and -D/-U
 // decide: "unity VERSION tier N profile HASH" and each edit as written.
 std::vector<std::string> macroKeyFields(const CompileOptions& options);

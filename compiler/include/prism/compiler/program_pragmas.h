@@ -3,6 +3,8 @@
 // order a preprocessor would meet them: an included file's pragmas stand where
 // its #include is.
 
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "prism/compiler/shaderlab/ast.h"
@@ -17,10 +19,14 @@ struct IncludeContext {
   // How an #include that cannot be found is reported: `prism variants` warns
   // (its pragmas are not counted), the compiler leaves it to the compile step.
   bool reportMissing = true;
+  // The macros defined before the program (pragmaMacros): with them the
+  // conditionals are evaluated and a pragma or #include in a branch not
+  // compiled does not count; without, every pragma counts.
+  const std::vector<std::pair<std::string, std::string>>* macros = nullptr;
 };
 
-// Conditionals are not evaluated and each file is read once per program, so
-// guarded headers included twice count once. Includes nested deeper than
+// Each file is read once per program, so guarded headers included twice count
+// once. Includes nested deeper than
 // kMaxIncludeDepth are an error showing the chain.
 constexpr int kMaxIncludeDepth = 64;
 

@@ -37,6 +37,9 @@ std::vector<PredefinedMacro> unityPredefinedMacros(const StageDefineInputs& inpu
 // "#define NAME VALUE\n" for each, compiled before the program.
 std::string definePreamble(const std::vector<PredefinedMacro>& macros);
 
+// "UNITY_PASS_FORWARDBASE" for the LightMode "ForwardBase".
+std::string passMacroName(const std::string& lightMode);
+
 // "3.0" -> "30", as Unity's SHADER_TARGET; "25" when there are no digits.
 std::string shaderTargetNumber(const std::string& target);
 
