@@ -107,7 +107,7 @@ TEST(Manifest, KeywordSetScopeSurvivesReading) {
 bool mayBeAbsent(const std::string& path) {
   static const std::regex optional(
       R"(/passes/\d+/(renderState/[^/]+|renderState/blend/(renderTarget|srcAlpha|dstAlpha)|renderState/blendOp/alpha|)"
-      R"(renderState/colorMask/renderTarget|renderState/stencil/[^/]+|tags/[^/]+|strippedVariants)|/options/halfPrecision)");
+      R"(renderState/colorMask/renderTarget|renderState/stencil/[^/]+|tags/[^/]+|strippedVariants)|/options/halfPrecision|/options/defines)");
   return std::regex_match(path, optional);
 }
 
