@@ -1,5 +1,6 @@
 #include "prism/compiler/pipeline/preprocess_stages.h"
 
+#include "prism/compiler/optional_declarations.h"
 #include "prism/compiler/parallel.h"
 #include "prism/compiler/pipeline/glslang_compat.h"
 #include "prism/compiler/pipeline/reported_once.h"
@@ -15,8 +16,9 @@ std::vector<std::optional<std::string>> preprocessStages(const PreprocessInputs&
     const PassProgram& program = *inputs.shader.programs[job.key.pass];
     const StageSource source{job.key.stage, program.entryPoint(job.key.stage), program.text,
                              glslangCompatPreamble() + job.preamble, inputs.path};
-    if (std::optional<std::string> text = preprocessStage(source, inputs.includes, files, problems[i]))
-      preprocessed[i] = privatizeAssignedUniforms(*text);
+    preprocessed[i] = preprocessStage(source, inputs.includes, files, problems[i]);
+    if (preprocessed[i])
+      *preprocessed[i] = privatizeAssignedUniforms(dropUnreachedOptionalDeclarations(*preprocessed[i], source.entryPoint));
   });
   ReportedOnce reported;
   for (size_t i = 0; i < inputs.jobs.size(); ++i) {
