@@ -120,6 +120,7 @@ add_executable(prism_shaderlib_tests shaderlib/shaderlib_test.cpp)
 target_link_libraries(prism_shaderlib_tests PRIVATE prism_compiler prism_runtime prism_test_support GTest::gtest_main prism_warnings)
 gtest_discover_tests(prism_shaderlib_tests TEST_PREFIX "shaderlib." DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS shaderlib)
+
 # Unity's built-in shaders (../shared/unity or $PRISM_UNITY_SHADERS; skipped without them).
 add_executable(prism_corpus_tests corpus/builtin_shaders_test.cpp corpus/unity_includes_test.cpp)
 target_link_libraries(prism_corpus_tests PRIVATE prism_scene prism_test_support GTest::gtest_main prism_warnings)

@@ -8,10 +8,14 @@ define: UNITY_VERSION 202239
 
 # Vulkan, as Unity builds for it: HLSLSupport.cginc's UNITY_COMPILER_HLSLCC
 # path, SV_POSITION kept, separate textures and samplers, UNITY_UV_STARTS_AT_TOP.
-# It also sets UNITY_REVERSED_Z (near plane at clip z = w): code that reads
-# depth or clip z assumes a reversed projection (docs/UNITY.md).
 define: SHADER_API_VULKAN 1
 define: SHADER_API_DESKTOP 1
+
+# That path also sets UNITY_REVERSED_Z: code that reads clip z or depth (the
+# fog macros, UNITY_NEAR_CLIP_VALUE) expects the near plane at clip z = w. The
+# runtime gives these shaders a reversed projection and flips the viewport's
+# depth range, so the depth buffer keeps one convention for every draw.
+clip-depth: reversed
 
 # Unity's HLSLcc knows precision-suffixed resource types that no HLSL compiler
 # does; 2022.3 declares textures with them on Vulkan. For glslang they are the

@@ -538,7 +538,7 @@ void readManifest(Reader& r, const json& j, Manifest& manifest) {
       if (!manifest.options.halfPrecision) r.error("/options/halfPrecision", "written only when true");
     }
     if (const json* unity = r.object(*options, "/options", "unity")) {
-      r.checkKeys(*unity, "/options/unity", {"version", "tier", "profile"});
+      r.checkKeys(*unity, "/options/unity", {"version", "tier", "profile", "clipDepth"});
       r.string(*unity, "/options/unity", "version", manifest.options.unityVersion);
       unsigned tier = 0;
       if (r.count(*unity, "/options/unity", "tier", tier)) {
@@ -546,6 +546,12 @@ void readManifest(Reader& r, const json& j, Manifest& manifest) {
         manifest.options.tier = static_cast<int>(tier);
       }
       r.string(*unity, "/options/unity", "profile", manifest.options.unityProfile);
+      if (unity->contains("clipDepth")) {
+        std::string depth;
+        r.string(*unity, "/options/unity", "clipDepth", depth);
+        if (depth != "reversed") r.error("/options/unity/clipDepth", "expected \"reversed\" (written only when reversed)");
+        manifest.options.reversedClipDepth = depth == "reversed";
+      }
     }
     if (options->contains("defines")) {
       r.strings(*options, "/options", "defines", manifest.options.defines);

@@ -152,6 +152,22 @@ std::vector<double> vec(Vec3 v, double w) { return {v.x, v.y, v.z, w}; }
 
 Mat4 flipZ() { return scene::scaling({1, 1, -1}); }
 
+// Clip z' = w − z: the near plane at z = w, as Unity's reversed depth puts it.
+Mat4 reverseClipDepth() {
+  Mat4 r = Mat4::identity();
+  r.at(2, 2) = -1;
+  r.at(2, 3) = 1;
+  return r;
+}
+
+// A shader built for reversed depth (UNITY_REVERSED_Z) gets every matrix that
+// ends in clip space reversed; its pipeline flips the viewport's depth range
+// back, so the depth buffer holds the same values as for any other draw.
+void reverseProjections(PlannedDraw& draw) {
+  for (const char* name : {"glstate_matrix_projection", "unity_MatrixVP", "glstate_matrix_mvp"})
+    if (auto it = draw.matrices.find(name); it != draw.matrices.end()) it->second = reverseClipDepth() * it->second;
+}
+
 Vec3 inScene(const scene::Scene& s, Vec3 linear) {
   return s.colorSpace == scene::ColorSpace::Linear ? linear : scene::linearToSrgb(linear);
 }
@@ -472,6 +488,7 @@ std::vector<UnknownUniform> completeEngineUniforms(const scene::Scene& s, const 
     else if (name != "_LightTexture0" && name != "_LightTextureB0" && read.count(name))
       unknown.push_back({name, true});
   }
+  if (draw.loaded->reversedClipDepth) reverseProjections(draw);
   return unknown;
 }
 

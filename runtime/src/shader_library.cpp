@@ -22,6 +22,7 @@ std::optional<LoadedShader> loadManifestModel(manifest::Manifest&& manifest, con
   shader.source = std::move(manifest.source);
   shader.colorSpace = manifest.options.colorSpace;
   shader.halfPrecision = manifest.options.halfPrecision;
+  shader.reversedClipDepth = manifest.options.reversedClipDepth;
   shader.properties = std::move(manifest.properties);
   shader.passes = std::move(manifest.passes);
   for (auto& [hash, blob] : manifest.blobs) {

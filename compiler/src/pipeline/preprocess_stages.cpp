@@ -16,8 +16,9 @@ std::vector<std::optional<std::string>> preprocessStages(const PreprocessInputs&
     const PassProgram& program = *inputs.shader.programs[job.key.pass];
     const StageSource source{job.key.stage, program.entryPoint(job.key.stage), program.text,
                              glslangCompatPreamble() + job.preamble, inputs.path};
-    if (std::optional<std::string> text = preprocessStage(source, inputs.includes, files, problems[i]))
-      preprocessed[i] = privatizeAssignedUniforms(dropUnreachedOptionalDeclarations(*text, source.entryPoint));
+    preprocessed[i] = preprocessStage(source, inputs.includes, files, problems[i]);
+    if (preprocessed[i])
+      *preprocessed[i] = privatizeAssignedUniforms(dropUnreachedOptionalDeclarations(*preprocessed[i], source.entryPoint));
   });
   ReportedOnce reported;
   for (size_t i = 0; i < inputs.jobs.size(); ++i) {

@@ -10,6 +10,11 @@
 //   tierN: NAME [VALUE]     a macro only for graphics tier N (N = 1, 2 or 3)
 //   cginclude: FILE         a file every CGPROGRAM includes before its own text,
 //                           as Unity's compiler does (HLSLPROGRAM includes nothing)
+//   clip-depth: standard|reversed
+//                           where the version's includes expect the near plane in
+//                           clip space: z = 0 (standard, the default) or z = w
+//                           (reversed, UNITY_REVERSED_Z); recorded in the manifest so
+//                           the runtime gives such shaders a reversed projection
 //
 // The command line's -D NAME[=VALUE] and -U NAME (MacroEdit) are applied
 // after the profile, so they can override or remove any of its macros.
@@ -36,6 +41,7 @@ struct UnityProfile {
   std::string version;  // "5.4"
   std::vector<ProfileMacro> macros;  // in file order
   std::vector<std::string> cgIncludes;  // in file order
+  bool reversedClipDepth = false;       // clip-depth: reversed
   std::string file;                  // where it was read from ("unity-5.4.profile" when built in)
 
   // The macros a build for `tier` gets, in file order.

@@ -62,6 +62,9 @@ struct Options {
   std::string unityVersion;
   int tier = 3;
   std::string unityProfile;
+  // The profile's includes expect the near plane at clip z = w (UNITY_REVERSED_Z):
+  // the runtime draws such variants with a reversed projection. Written only when set.
+  bool reversedClipDepth = false;
   // -D/-U given to the build, in order, as "-DNAME=VALUE" and "-UNAME"; written only when any.
   std::vector<std::string> defines;
 };
