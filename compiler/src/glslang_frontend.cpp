@@ -43,6 +43,10 @@ void configure(glslang::TShader& shader, ShaderStage stage, const std::string& e
   shader.setEnvTargetHlslFunctionality1();
   shader.setAutoMapBindings(true);
   shader.setAutoMapLocations(true);
+  // D3D10-style `Texture2D t; SamplerState sampler_t;` (Unity's UNITY_DECLARE_TEX2D)
+  // become combined image samplers, as sampler2D is: a texture's sampler comes
+  // from the texture, as Unity's sampler_<Texture> naming means.
+  shader.setTextureSamplerTransformMode(EShTexSampTransUpgradeTextureRemoveSampler);
 }
 
 // Resolves #include for glslang and remembers why one failed, so the message

@@ -102,6 +102,15 @@ std::optional<StageReflection> reflectSpirv(const std::vector<uint32_t>& spirv, 
       t.binding = compiler.get_decoration(r.id, spv::DecorationBinding);
       reflection.textures.push_back(std::move(t));
     }
+    // Resources the runtime cannot bind would leave the pipeline layout short of
+    // what the SPIR-V uses; the compiler combines textures with their samplers,
+    // so any left is a shader Prism cannot draw.
+    const int errorsBefore = diagnostics.errorCount();
+    for (const auto* list : {&resources.separate_images, &resources.separate_samplers, &resources.storage_buffers,
+                             &resources.storage_images, &resources.subpass_inputs})
+      for (const spirv_cross::Resource& r : *list)
+        diagnostics.error(where, "'" + r.name + "' is a resource the renderer cannot bind (only uniform buffers and textures with their samplers)");
+    if (diagnostics.errorCount() != errorsBefore) return std::nullopt;
     std::sort(reflection.textures.begin(), reflection.textures.end(), [](const auto& a, const auto& b) {
       return std::tie(a.set, a.binding) < std::tie(b.set, b.binding);
     });

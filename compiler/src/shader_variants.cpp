@@ -19,18 +19,7 @@ std::vector<PassVariants> expandShaderVariants(const shaderlab::Shader& shader,
       entry.index = result.size();
       if (pass.program) {
         entry.snippet = snippet++;
-        if (includes && includes->macros) {
-          // The pass's UNITY_PASS_* is known too, as when the pass is compiled.
-          std::vector<std::pair<std::string, std::string>> macros = *includes->macros;
-          if (const std::string* lightMode = shaderlab::findTag(pass.tags, "LightMode"))
-            macros.emplace_back(pipeline::passMacroName(*lightMode), "1");
-          IncludeContext forPass = *includes;
-          forPass.macros = &macros;
-          entry.pragmas = collectProgramPragmas(*pass.program, forPass, diagnostics);
-        } else {
-          entry.pragmas =
-              includes ? collectProgramPragmas(*pass.program, *includes, diagnostics) : pass.program->pragmas;
-        }
+        entry.pragmas = includes ? collectProgramPragmas(*pass.program, *includes, diagnostics) : pass.program->pragmas;
         const variants::KeywordPragmas pragmas = variants::collectKeywordPragmas(entry.pragmas, shortcuts, diagnostics);
         entry.variants = variants::expandVariants(pragmas, options, pass.program->location, diagnostics,
                                                   options.onlyFor ? options.onlyFor(entry.index) : nullptr);

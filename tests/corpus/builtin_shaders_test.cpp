@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "run_command.h"
+#include "unity_corpus.h"
 #include "temp_dir.h"
 
 namespace prism::test {
@@ -32,20 +33,10 @@ namespace fs = std::filesystem;
 
 constexpr const char* kVersion = "builtin_shaders-5.4.6f3";
 
-// The corpus folder of Unity 5.4, or empty when it is not there.
-std::string corpus() {
-  const char* given = std::getenv("PRISM_UNITY_SHADERS");
-  const fs::path root = given && *given ? fs::path(given) : fs::path(sourceDir()) / ".." / "shared" / "unity";
-  const fs::path folder = (root / kVersion).lexically_normal();
-  std::error_code ignored;
-  return fs::is_directory(folder / "CGIncludes", ignored) ? folder.string() : std::string();
-}
-
-#define REQUIRE_CORPUS(folder)                                                                               \
-  const std::string folder = corpus();                                                                       \
-  if (folder.empty())                                                                                        \
-    GTEST_SKIP() << "Unity's built-in shaders are not at ../shared/unity/" << kVersion                       \
-                 << " (nor at $PRISM_UNITY_SHADERS/" << kVersion << "): nothing to compile";
+#define REQUIRE_CORPUS(folder)                         \
+  const auto corpusRoot = unityCorpus();                 \
+  if (!corpusRoot) GTEST_SKIP() << unityCorpusMissing(); \
+  const std::string folder = *corpusRoot + "/" + kVersion;
 
 struct Corpus {
   std::vector<std::string> surface, withoutProgram, vertexFragment;  // paths relative to the corpus folder
@@ -92,22 +83,7 @@ TEST(BuiltinShaders54, ThereAre65VertexFragmentShadersBesidesTheStandardOnes) {
   EXPECT_EQ(std::count_if(c.vertexFragment.begin(), c.vertexFragment.end(), isStandard), 2);
 }
 
-// Shaders that do not compile yet, each with the start of its first error and
-// why (docs/UNITY.md). Every other one of the 65 must compile, and each of
-// these must fail as described: one that starts to compile is taken off.
-struct KnownFailure {
-  const char* file;
-  const char* error;  // the first error, after the file name
-};
-const KnownFailure kKnownFailures[] = {
-    // In its META pass, `#if defined (UNITY_PASS_META)` guards code copied from the
-    // Illumin surface shaders (`o.Emission *= ...`, no `o` in a fragment
-    // program). Unity defines UNITY_PASS_* only in the code its surface
-    // generator writes; Prism predefines UNITY_PASS_<LightMode> for every pass.
-    {"DefaultResourcesExtra/Illumin-VertexLit.shader", ":82:4: error: 'o': unknown variable"},
-};
-
-TEST(BuiltinShaders54, The65CompileUnmodifiedWithEveryVariantSaveTheKnownFailures) {
+TEST(BuiltinShaders54, The65CompileUnmodifiedWithEveryVariant) {
   REQUIRE_CORPUS(folder);
   const Corpus c = classify(folder);
   TempDir out;
@@ -118,20 +94,13 @@ TEST(BuiltinShaders54, The65CompileUnmodifiedWithEveryVariantSaveTheKnownFailure
     ++tried;
     const CommandResult result = runPrism({"compile", "-I", folder + "/CGIncludes", "--no-cache", "-j", "2",
                                            folder + "/" + file, "-o", out.str() + "/" + std::to_string(tried)});
-    const KnownFailure* known = nullptr;
-    for (const KnownFailure& k : kKnownFailures)
-      if (file == k.file) known = &k;
-    if (result.exitCode == 0) {
+    if (result.exitCode == 0)
       ++compiled;
-      EXPECT_EQ(known, nullptr) << file << " compiles now: take it off kKnownFailures";
-    } else if (!known || firstError(result) != folder + "/" + file + known->error) {
+    else
       failures += "  " + file + ": " + firstError(result) + "\n";
-    }
   }
   EXPECT_EQ(tried, 65u);
-  EXPECT_EQ(compiled, 65u - std::size(kKnownFailures))
-      << compiled << " of " << tried << " compiled; the others, with their first error:\n" << failures;
-  EXPECT_EQ(failures, "") << "failures beyond the known ones";
+  EXPECT_EQ(compiled, 65u) << compiled << " of " << tried << " compiled; the others, with their first error:\n" << failures;
 }
 
 TEST(BuiltinShaders54, StandardAndStandardSpecularCompileFromACollection) {

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "example_scenes.h"
+#include "golden_image.h"
 #include "run_command.h"
 #include "unity_corpus.h"
 #include "prism/scene/image_compare.h"
@@ -55,6 +56,14 @@ std::optional<prism::scene::Image> render(const std::string& scene, std::vector<
   return image;
 }
 
+// Each channel within 1/255 on at least 99.9% of the pixels.
+void expectWithinOneStep(const prism::scene::Image& actual, const prism::scene::Image& expected) {
+  const prism::scene::ImageComparison c = prism::scene::compareImages(actual, expected, 1.5 / 255, 0);
+  ASSERT_TRUE(c.sameSize);
+  EXPECT_LE(c.mismatched * 1000, c.pixels) << c.mismatched << " of " << c.pixels << " pixels differ by more than 1/255; max "
+                                           << c.maxError * 255 << "/255";
+}
+
 class UnityIncludes : public testing::TestWithParam<std::tuple<std::string, UnityBuild>> {};
 
 TEST_P(UnityIncludes, RenderLikeTheBundledLibrary) {
@@ -64,10 +73,7 @@ TEST_P(UnityIncludes, RenderLikeTheBundledLibrary) {
   const auto bundled = render(scene, {}, "bundled");
   const auto unity = render(scene, {"--unity-version", build.version, "-I", *corpus + "/" + build.includeFolder}, build.name);
   ASSERT_TRUE(bundled && unity);
-  const prism::scene::ImageComparison c = prism::scene::compareImages(*unity, *bundled, 1.5 / 255, 0);
-  ASSERT_TRUE(c.sameSize);
-  EXPECT_LE(c.mismatched * 1000, c.pixels) << c.mismatched << " of " << c.pixels << " pixels differ by more than 1/255; max "
-                                           << c.maxError * 255 << "/255";
+  expectWithinOneStep(*unity, *bundled);
 }
 
 std::string testName(const testing::TestParamInfo<std::tuple<std::string, UnityBuild>>& info) {
@@ -86,6 +92,28 @@ TEST(UnityIncludesValidate, TutorialShaderAgainstUnity54Includes) {
   const auto r = prism::test::runPrism({"validate", "examples/tutorial/My First Lighting Shader.shader", "-I",
                                         *corpus + "/builtin_shaders-5.4.6f3/CGIncludes", "--json"});
   EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
+}
+
+// A shader written against 2022.3's API (UNITY_DECLARE_TEX2D, the instancing and
+// stereo macros, UnityObjectToClipPos, fog) draws a fogged scene as its golden
+// shows with the bundled library, and the same against 2022.3's own includes,
+// whose reversed clip depth the runtime honours (docs/UNITY.md).
+TEST(UnityApi2022, AFoggedInstancingReadyShaderRendersWithEitherLibrary) {
+  const std::string scene = "tests/fixtures/unity/fog.scene.json";
+  const auto bundled = render(scene, {}, "fog-bundled");
+  ASSERT_TRUE(bundled);
+  prism::DiagnosticList diagnostics;
+  const auto golden = prism::scene::loadPng(std::string(prism::test::sourceDir()) + "/" + scene + ".expected.png", diagnostics);
+  ASSERT_TRUE(golden);
+  const prism::test::GoldenMatch match = prism::test::matchGoldenImage(*bundled, *golden);
+  EXPECT_TRUE(match.matches) << match.summary;
+
+  const auto corpus = prism::test::unityCorpus();
+  if (!corpus) GTEST_SKIP() << prism::test::unityCorpusMissing();
+  const auto unity = render(scene, {"--unity-version", "2022.3", "-I", *corpus + "/builtin_shaders-2022.3.62f1/CGIncludes"},
+                            "fog-2022");
+  ASSERT_TRUE(unity);
+  expectWithinOneStep(*unity, *bundled);
 }
 
 }  // namespace

@@ -24,6 +24,7 @@
 #include "prism/runtime/renderer.h"
 #include "prism/scene/scene.h"
 #include "run_command.h"
+#include "unity_corpus.h"
 
 namespace fs = std::filesystem;
 
@@ -213,11 +214,6 @@ TEST(ShaderlibRender, LibraryResultsMatchTheirFormulas) {
 
 // --- Unity's built-in shaders -----------------------------------------------------
 
-std::string unityCorpus() {
-  if (const char* env = std::getenv("PRISM_UNITY_SHADERS")) return env;
-  return std::string(sourceDir()) + "/../shared/unity";
-}
-
 // The vertex/fragment shaders of 5.4 (DefaultResources and DefaultResourcesExtra) that compile
 // against the bundled library today. The rest need Unity's own include
 // files that the library does not provide (UnityMetaPass, UnityDeferredLibrary,
@@ -271,8 +267,9 @@ const std::vector<std::string> kCompileAgainstTheLibrary = {
 };
 
 TEST(ShaderlibCorpus, Unity54VertexFragmentShadersCompileAgainstTheBundledLibrary) {
-  const fs::path root = fs::path(unityCorpus()) / "builtin_shaders-5.4.6f3";
-  if (!fs::is_directory(root)) GTEST_SKIP() << "the Unity corpus is not at " << root << " (set PRISM_UNITY_SHADERS)";
+  const auto corpus = unityCorpus();
+  if (!corpus) GTEST_SKIP() << unityCorpusMissing();
+  const fs::path root = fs::path(*corpus) / "builtin_shaders-5.4.6f3";
   for (const std::string& name : kCompileAgainstTheLibrary) {
     const fs::path out = scratch("corpus");
     const CommandResult r = runPrism({"compile", "--no-cache", "-j2", (root / name).string(), "-o", out.string()});

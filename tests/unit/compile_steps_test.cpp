@@ -49,14 +49,13 @@ TEST(UnityDefines, InTheDocumentedOrder) {
   pipeline::StageDefineInputs inputs;
   inputs.stage = ShaderStage::Fragment;
   inputs.target = "3.0";
-  inputs.lightMode = "ForwardAdd";
   inputs.halfPrecision = true;
   inputs.keywords = {"POINT", "FOG_LINEAR"};
   EXPECT_EQ(names(pipeline::unityPredefinedMacros(inputs)),
             (std::vector<std::string>{"UNITY_VERSION=546", "SHADER_API_D3D11=1", "SHADER_API_DESKTOP=1", "UNITY_FORCE_CONCATENATE_MATRICES=1",
                                       "UNITY_SPECCUBE_BOX_PROJECTION=1", "UNITY_SPECCUBE_BLENDING=1", "UNITY_ENABLE_REFLECTION_BUFFERS=1",
                                       "UNITY_PBS_USE_BRDF1=1", "SHADER_TARGET=30", "UNITY_COLORSPACE_GAMMA=1", "PRISM_HALF_PRECISION=1", "SHADER_STAGE_FRAGMENT=1",
-                                      "UNITY_PASS_FORWARDADD=1", "POINT=1", "FOG_LINEAR=1"}));
+                                      "POINT=1", "FOG_LINEAR=1"}));
   EXPECT_EQ(pipeline::definePreamble({{"A", "1"}, {"B", "30"}}), "#define A 1\n#define B 30\n");
 }
 

@@ -79,6 +79,30 @@ TEST(Manifest, ReadsTheProfileAndDefines) {
   EXPECT_NE(tutorial->options.unityProfile, m->options.unityProfile);  // tier 2's macros differ
 }
 
+// A profile whose includes expect reversed clip depth (2022.3's) says so; the
+// key is written only then, and only "reversed" is a value.
+TEST(Manifest, ReversedClipDepthIsRecordedOnlyWhenSet) {
+  DiagnosticList diagnostics;
+  auto m = parseManifest(test::readFileOrEmpty(source(kTutorialManifest)), "t.json", diagnostics);
+  ASSERT_TRUE(m);
+  EXPECT_FALSE(m->options.reversedClipDepth);
+  EXPECT_EQ(manifestText(*m).find("clipDepth"), std::string::npos);
+  m->options.reversedClipDepth = true;
+  const std::string text = manifestText(*m);
+  EXPECT_NE(text.find("\"clipDepth\": \"reversed\""), std::string::npos);
+  auto back = parseManifest(text, "r.json", diagnostics);
+  ASSERT_TRUE(back);
+  EXPECT_TRUE(back->options.reversedClipDepth);
+  EXPECT_FALSE(diagnostics.hasErrors());
+
+  ordered_json j = ordered_json::parse(text);
+  j["options"]["unity"]["clipDepth"] = "standard";
+  DiagnosticList bad;
+  EXPECT_FALSE(parseManifest(j.dump(2), "s.json", bad));
+  ASSERT_FALSE(bad.items().empty());
+  EXPECT_EQ(formatDiagnostic(bad.items()[0]), "s.json: error: /options/unity/clipDepth: expected \"reversed\" (written only when reversed)");
+}
+
 TEST(Manifest, KeywordSetScopeSurvivesReading) {
   Manifest m;
   m.options = {"performance", false, scene::ColorSpace::Gamma, false};

@@ -110,6 +110,29 @@ TEST(UnityCompat, OneComponentVectorsTakeSwizzlesOnTheLeftOfAnAssignment) {
   EXPECT_EQ(vertex.outputs[1].type, "float");
 }
 
+// ---- Separate textures and samplers ---------------------------------------------
+
+TEST(UnityCompat, ATextureAndItsSamplerStateBecomeOneCombinedSampler) {
+  DiagnosticList diagnostics;
+  auto compiled = compileFixture("separate-texture-sampler.shader", diagnostics);
+  ASSERT_TRUE(compiled) << testing::PrintToString(messages(diagnostics));
+  const manifest::Variant& variant = compiled->manifest.passes[0].variants[0];
+  const StageReflection& fragment = compiled->manifest.blobs.at(variant.fragmentBlob).reflection;
+  ASSERT_EQ(fragment.textures.size(), 1u);
+  EXPECT_EQ(fragment.textures[0].name, "_MainTex");
+  EXPECT_EQ(fragment.textures[0].dimension, "2D");
+}
+
+TEST(UnityCompat, AResourceTheRendererCannotBindIsAnError) {
+  DiagnosticList diagnostics;
+  EXPECT_FALSE(compileFixture("storage-buffer.shader", diagnostics));
+  bool named = false;
+  for (const std::string& message : messages(diagnostics))
+    named = named || message.find("error: '_Colors' is a resource the renderer cannot bind (only uniform buffers and "
+                                  "textures with their samplers)") != std::string::npos;
+  EXPECT_TRUE(named) << testing::PrintToString(messages(diagnostics));
+}
+
 // ---- Writes to uniform globals ----------------------------------------------------
 
 TEST(PrivatizeAssignedUniforms, WrittenUniformGlobalsGetAPrivateCopyOnTheDeclarationsLine) {

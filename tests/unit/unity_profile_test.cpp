@@ -12,6 +12,7 @@
 #include "prism/compiler/pragma_conditions.h"
 #include "prism/compiler/unity_profile.h"
 #include "run_command.h"
+#include "unity_corpus.h"
 #include "temp_dir.h"
 
 namespace prism::test {
@@ -59,6 +60,12 @@ TEST(UnityProfile, TierMacrosAndCgIncludes) {
     EXPECT_NE(std::find(macros.begin(), macros.end(), expected), macros.end()) << expected;
   EXPECT_NE(profileHash(v54, 3), profileHash(v54, 2));
   EXPECT_NE(profileHash(v54, 3), profileHash(v2022, 3));
+  // 2022.3's includes set UNITY_REVERSED_Z on Vulkan; 5.4's D3D11 path does not.
+  EXPECT_FALSE(v54.reversedClipDepth);
+  EXPECT_TRUE(v2022.reversedClipDepth);
+  UnityProfile reversed = v54;
+  reversed.reversedClipDepth = true;
+  EXPECT_NE(profileHash(reversed, 3), profileHash(v54, 3));
 }
 
 TEST(UnityProfile, AFileAddsOrReplacesAVersion) {
@@ -81,11 +88,11 @@ TEST(UnityProfile, MalformedLinesAreReportedAtTheirLineAndColumn) {
   };
   const Case cases[] = {
       {"version: 9.1\nSHADER_API_D3D11 1\n",
-       "bad.profile:2:1: error: expected 'version:', 'define:', 'tier1:'..'tier3:' or 'cginclude:' in compiler profile"},
+       "bad.profile:2:1: error: expected 'version:', 'define:', 'tier1:'..'tier3:', 'cginclude:' or 'clip-depth:' in compiler profile"},
       {"version: 9.1\n  undefine: X\n",
-       "bad.profile:2:3: error: unknown line 'undefine:' in compiler profile (expected version, define, tier1..tier3 or cginclude)"},
+       "bad.profile:2:3: error: unknown line 'undefine:' in compiler profile (expected version, define, tier1..tier3, cginclude or clip-depth)"},
       {"version: 9.1\ntier4: X\n",
-       "bad.profile:2:1: error: unknown line 'tier4:' in compiler profile (expected version, define, tier1..tier3 or cginclude)"},
+       "bad.profile:2:1: error: unknown line 'tier4:' in compiler profile (expected version, define, tier1..tier3, cginclude or clip-depth)"},
       {"version: 9.1\ndefine:   1X 2\n",
        "bad.profile:2:11: error: invalid macro name '1X': a macro name is a letter or '_' followed by letters, digits and '_'"},
       {"version: 9.1\ndefine:\n", "bad.profile:2:8: error: expected a macro name after 'define:'"},
@@ -98,6 +105,7 @@ TEST(UnityProfile, MalformedLinesAreReportedAtTheirLineAndColumn) {
       {"# only a comment\ndefine: A\n", "bad.profile:1:1: error: no 'version:' line: a profile names the Unity version it describes"},
       {"version: 9.1\ncginclude: \"HLSLSupport.cginc\"\n",
        "bad.profile:2:12: error: expected a file name, without quotes, after 'cginclude:'"},
+      {"version: 9.1\nclip-depth: upside-down\n", "bad.profile:2:13: error: expected 'standard' or 'reversed' after 'clip-depth:'"},
   };
   for (const Case& c : cases) {
     UnityProfileTable table;
@@ -236,17 +244,13 @@ TEST(CliProfiles, DefinesChangeTheResultAndTheCacheKey) {
 namespace prism::test {
 namespace {
 
-// Unity's own include files (../shared/unity, or $PRISM_UNITY_SHADERS), when present.
-std::string unityCorpus() {
-  if (const char* dir = std::getenv("PRISM_UNITY_SHADERS")) return dir;
-  return (std::filesystem::path(sourceDir()) / "../shared/unity").lexically_normal().string();
-}
 
 // The tutorial compiles unmodified against each version's include folder with
 // that version's profile, without a single -D.
 TEST(UnityCorpus, TheTutorialCompilesAgainstUnitysOwnIncludes) {
-  const std::string corpus = unityCorpus();
-  if (!std::filesystem::is_directory(corpus)) GTEST_SKIP() << "no Unity corpus at " << corpus;
+  const auto found = unityCorpus();
+  if (!found) GTEST_SKIP() << unityCorpusMissing();
+  const std::string corpus = *found;
   for (const auto& [version, folder] : {std::pair<std::string, std::string>{"5.4", "builtin_shaders-5.4.6f3"},
                                         {"2022.3", "builtin_shaders-2022.3.62f1"}}) {
     TempDir out;

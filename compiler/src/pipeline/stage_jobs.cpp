@@ -12,7 +12,6 @@ StageDefineInputs defineInputs(const PassVariants& pass, const PassProgram& prog
   StageDefineInputs inputs;
   inputs.stage = stage;
   inputs.target = program.target;
-  if (const std::string* lightMode = shaderlab::findTag(pass.pass->tags, "LightMode")) inputs.lightMode = *lightMode;
   inputs.colorSpace = options.colorSpace;
   inputs.halfPrecision = options.halfPrecision;
   inputs.profile = &unityProfileOf(options);

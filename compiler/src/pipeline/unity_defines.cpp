@@ -1,18 +1,6 @@
 #include "prism/compiler/pipeline/unity_defines.h"
 
 namespace prism::pipeline {
-namespace {
-
-std::string upper(std::string text) {
-  for (char& c : text)
-    if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 'a' + 'A');
-  return text;
-}
-
-}  // namespace
-
-std::string passMacroName(const std::string& lightMode) { return "UNITY_PASS_" + upper(lightMode); }
-
 std::string shaderTargetNumber(const std::string& target) {
   std::string digits;
   for (char c : target)
@@ -29,7 +17,8 @@ std::vector<PredefinedMacro> unityPredefinedMacros(const StageDefineInputs& inpu
   if (inputs.colorSpace == scene::ColorSpace::Gamma) defined.emplace_back("UNITY_COLORSPACE_GAMMA", "1");
   if (inputs.halfPrecision) defined.emplace_back("PRISM_HALF_PRECISION", "1");
   defined.emplace_back(inputs.stage == ShaderStage::Vertex ? "SHADER_STAGE_VERTEX" : "SHADER_STAGE_FRAGMENT", "1");
-  if (inputs.lightMode) defined.emplace_back(passMacroName(*inputs.lightMode), "1");
+  // No UNITY_PASS_*: Unity defines those only in code its surface-shader
+  // generator writes, and vertex/fragment shaders rely on that (docs/UNITY.md).
   for (const MacroEdit& edit : inputs.edits) applyMacroEdit(defined, edit);
   // A keyword is the variant's identity: it is defined whatever -D/-U said.
   for (const std::string& keyword : inputs.keywords) applyMacroEdit(defined, {keyword, std::string("1")});

@@ -2,7 +2,7 @@
 // The macros Unity's shader compiler predefines for one stage of one variant:
 // the Unity profile's (UNITY_VERSION, SHADER_API_*, tier macros; data, see
 // unity_profile.h), SHADER_TARGET, UNITY_COLORSPACE_GAMMA, SHADER_STAGE_*,
-// UNITY_PASS_*, then the -D/-U edits, then the keywords.
+// then the -D/-U edits, then the keywords.
 
 #include <optional>
 #include <string>
@@ -22,7 +22,6 @@ struct PredefinedMacro {
 struct StageDefineInputs {
   ShaderStage stage = ShaderStage::Vertex;
   std::string target = "2.5";            // `#pragma target`
-  std::optional<std::string> lightMode;  // the pass's LightMode tag, when it has one
   scene::ColorSpace colorSpace = scene::ColorSpace::Gamma;
   bool halfPrecision = false;
   std::vector<std::string> keywords;  // the variant's keywords this stage sees, in keyword order
@@ -36,9 +35,6 @@ std::vector<PredefinedMacro> unityPredefinedMacros(const StageDefineInputs& inpu
 
 // "#define NAME VALUE\n" for each, compiled before the program.
 std::string definePreamble(const std::vector<PredefinedMacro>& macros);
-
-// "UNITY_PASS_FORWARDBASE" for the LightMode "ForwardBase".
-std::string passMacroName(const std::string& lightMode);
 
 // "3.0" -> "30", as Unity's SHADER_TARGET; "25" when there are no digits.
 std::string shaderTargetNumber(const std::string& target);
