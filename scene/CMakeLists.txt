@@ -15,6 +15,7 @@ prism_library(scene
     src/sampling.cpp
     src/stb_impl.cpp
     src/image_compare.cpp
+    src/image_drawing.cpp
     src/light_assignment.cpp
     src/spherical_harmonics.cpp
     src/procedural_sky.cpp
