@@ -4,12 +4,15 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <set>
 
+#include "prism/manifest/content_hash.h"
 #include "prism/reference/reference_renderer.h"
 #include "prism/scene/image_compare.h"
 #include "prism/runtime/renderer.h"
 #include "prism/runtime/shader_library.h"
 #include "prism/validation/exercise_scenes.h"
+#include "prism/validation/heat_map.h"
 #include "prism/scene/png.h"
 
 namespace prism::validation {
@@ -21,8 +24,17 @@ using scene::Vec4;
 
 std::string fileSafe(const std::string& text) {
   std::string out;
-  for (char c : text) out += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.' ? c : '_';
+  for (char c : text) out += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.' || c == '+' ? c : '_';
   return out;
+}
+
+// A case of an exercising scene: "<shader>-pass<N>-<KW1+KW2|nokeywords>-<space>-<scene>",
+// so every variant of a many-keyword shader gets its own images.
+std::string exerciseCaseName(const VariantId& id, scene::ColorSpace space, const std::string& sceneName) {
+  std::string keywords;
+  for (const std::string& k : id.keywords) keywords += (keywords.empty() ? "" : "+") + k;
+  return id.shader + "-pass" + std::to_string(id.pass) + "-" + (keywords.empty() ? "nokeywords" : keywords) + "-" +
+         scene::colorSpaceName(space) + "-" + sceneName;
 }
 
 std::string joined(const std::vector<std::string>& words) {
@@ -68,6 +80,10 @@ class Validator {
   const ShaderUnderTest* compiled(const std::string& shaderPath, scene::ColorSpace space);
   const ShaderUnderTest* fromManifest(const std::string& manifestPath);
   void exerciseEveryVariant(const ShaderUnderTest& shader);
+  void expectWork(size_t items) { total_ += items; }
+  void oneDone() {
+    if (options_.progress) options_.progress(++done_, total_);
+  }
   bool validateSceneFile(const std::string& path, std::string manifestDirectory);
   ValidationReport take() { return std::move(report_); }
 
@@ -75,13 +91,26 @@ class Validator {
   ValidationCase runCase(const scene::Scene& scene, const std::string& manifestDirectory,
                          const std::optional<VariantId>& target, std::string name, bool strict);
   bool judgeable(const scene::Scene& scene, const std::string& manifestDirectory);
+  std::string uniqueName(std::string name);
 
   const ValidationOptions& options_;
   DiagnosticList& diagnostics_;
   std::string textures_;
   ValidationReport report_;
   std::map<std::string, std::unique_ptr<ShaderUnderTest>> shaders_;  // by manifest path
+  std::set<std::string> caseNames_;
+  size_t done_ = 0, total_ = 0;  // progress
 };
+
+// Case names are file names: long ones are cut (file systems allow 255
+// bytes; ".reference.png" follows) and any that still meet get "-2", "-3".
+std::string Validator::uniqueName(std::string name) {
+  const size_t kMaxLength = 200;
+  if (name.size() > kMaxLength) name = name.substr(0, kMaxLength - 17) + "-" + sha256Hex(name).substr(0, 16);
+  std::string unique = name;
+  for (int n = 2; !caseNames_.insert(unique).second; ++n) unique = name + "-" + std::to_string(n);
+  return unique;
+}
 
 bool Validator::judgeable(const scene::Scene& scene, const std::string& manifestDirectory) {
   for (const scene::Object& o : scene.objects) {
@@ -120,7 +149,7 @@ const ShaderUnderTest* Validator::compiled(const std::string& shaderPath, scene:
 ValidationCase Validator::runCase(const scene::Scene& scene, const std::string& manifestDirectory,
                                   const std::optional<VariantId>& target, std::string name, bool strict) {
   ValidationCase c;
-  c.name = fileSafe(name);
+  c.name = uniqueName(fileSafe(name));
   c.colorSpace = scene.colorSpace;
   if (target) c.variants.push_back(*target);
 
@@ -176,7 +205,7 @@ ValidationCase Validator::runCase(const scene::Scene& scene, const std::string& 
   c.coveredPixels = ref->coverage.coveredPixels();
   c.gpu = reference::displayImage(gpu->image, scene.colorSpace);
   c.reference = reference::displayImage(*ref);
-  c.heatMap = reference::errorHeatMap(diff, 3 * options_.thresholdSteps);
+  c.heatMap = heatMap(diff, options_.thresholdSteps);
 
   const reference::ComparisonMetrics& m = c.metrics;
   char line[200];
@@ -231,13 +260,15 @@ void Validator::exerciseEveryVariant(const ShaderUnderTest& shader) {
                                     options_.height, textures_);
       if (!exercise) {
         report_.skipped.push_back({id, "LightMode '" + lightMode + "' is not drawn by the forward renderer"});
+        oneDone();
         continue;
       }
       ValidationCase c = runCase(exercise->scene, shader.manifestDirectory, id,
-                                 s.name + "-" + scene::colorSpaceName(space) + "-" + exercise->name, true);
+                                 exerciseCaseName(id, space, exercise->name), true);
       c.scene = exercise->name;
       c.description = exercise->description;
       report_.cases.push_back(std::move(c));
+      oneDone();
     }
 }
 
@@ -259,6 +290,7 @@ bool Validator::validateSceneFile(const std::string& path, std::string manifestD
   c.scene = path;
   c.description = "scene file";
   report_.cases.push_back(std::move(c));
+  oneDone();
   return true;
 }
 
@@ -282,6 +314,7 @@ std::optional<ValidationReport> validate(const std::string& input, const Validat
     std::error_code error;
     if (!input.empty() && fs::is_directory(input, error)) sceneManifests = input;
     if (!input.empty() && endsWith(input, ".manifest.json")) sceneManifests = fs::path(input).parent_path().string();
+    validator.expectWork(options.scenes.size());
     for (const std::string& path : options.scenes)
       if (!validator.validateSceneFile(path, sceneManifests)) return std::nullopt;
   } else if (!input.empty()) {
@@ -306,6 +339,8 @@ std::optional<ValidationReport> validate(const std::string& input, const Validat
     }
     if (diagnostics.hasErrors()) return std::nullopt;
   }
+  for (const ShaderUnderTest* s : shaders)
+    for (const manifest::Pass& pass : s->loaded->passes) validator.expectWork(pass.variants.size());
   for (const ShaderUnderTest* s : shaders) validator.exerciseEveryVariant(*s);
   if (diagnostics.hasErrors()) return std::nullopt;
   return validator.take();

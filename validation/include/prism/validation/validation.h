@@ -6,6 +6,7 @@
 // only: finite values, no validation message, objects on screen, the golden
 // image where one is beside the scene.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,7 +28,7 @@ struct VariantId {
 };
 
 struct ValidationCase {
-  std::string name;         // unique, for file names: "<shader>-<colour space>-<scene>"
+  std::string name;  // unique, for file names: "<shader>-pass<N>-<KW+KW|nokeywords>-<colour space>-<scene>"
   std::string scene;        // the exercising scene's name, or the scene file
   std::string description;
   scene::ColorSpace colorSpace = scene::ColorSpace::Gamma;
@@ -65,6 +66,9 @@ struct ValidationOptions {
   std::string workDirectory;        // generated textures and compiled manifests go here
   CompileOptions compile;           // includes (and shaderlib) for compiling
   vk::ContextOptions device;
+  // Called after each variant or scene file, done of total (variants not
+  // exercised count as done); total is known before the first case runs.
+  std::function<void(size_t done, size_t total)> progress;
 };
 
 // `input`: a .shader file, a .manifest.json, a folder of manifests, or empty
