@@ -47,6 +47,7 @@ add_executable(prism_unit_tests
   unit/engine_uniforms_test.cpp
   unit/reference_test.cpp
   unit/validation_report_test.cpp
+  unit/heat_map_test.cpp
 )
 target_link_libraries(prism_unit_tests PRIVATE prism_cli prism_runtime prism_reference prism_test_support GTest::gtest_main prism_warnings)
 gtest_discover_tests(prism_unit_tests DISCOVERY_TIMEOUT 60)
@@ -101,7 +102,7 @@ endif()
 
 # `prism validate` over the tutorial shader and the example scenes, against the CPU reference.
 add_executable(prism_validation_tests validation/validation_test.cpp)
-target_link_libraries(prism_validation_tests PRIVATE prism_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(prism_validation_tests PRIVATE prism_test_support prism_scene GTest::gtest_main nlohmann_json::nlohmann_json)
 gtest_discover_tests(prism_validation_tests TEST_PREFIX "validation." DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST
   PROPERTIES LABELS validation)
 

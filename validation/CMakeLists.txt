@@ -5,6 +5,7 @@ add_library(prism_validation
   src/exercise_scenes.cpp
   src/validation.cpp
   src/report_format.cpp
+  src/heat_map.cpp
 )
 target_include_directories(prism_validation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(prism_validation PUBLIC prism_reference prism_runtime prism_compiler nlohmann_json::nlohmann_json

@@ -93,24 +93,4 @@ scene::Image asTargetImage(const ReferenceImage& reference) {
 
 scene::Image displayImage(const ReferenceImage& reference) { return displayImage(asTargetImage(reference), reference.colorSpace); }
 
-scene::Image errorHeatMap(const ReferenceComparison& comparison, double fullScaleSteps) {
-  scene::Image out = scene::solidImage(std::max(comparison.width, 1), std::max(comparison.height, 1), 0, 0, 0, 1);
-  for (size_t i = 0; i < comparison.errorSteps.size(); ++i) {
-    float* p = &out.pixels[i * 4];
-    const float e = comparison.errorSteps[i];
-    if (std::isnan(e)) {
-      p[0] = 1, p[1] = 0, p[2] = 1;
-    } else if (comparison.masked[i]) {
-      p[0] = 0.08f, p[1] = 0.10f, p[2] = 0.22f;
-    } else {
-      // Three equal thirds: black → red → yellow → white.
-      const double t = std::clamp(e / fullScaleSteps, 0.0, 1.0) * 3;
-      p[0] = static_cast<float>(std::min(t, 1.0));
-      p[1] = static_cast<float>(std::clamp(t - 1, 0.0, 1.0));
-      p[2] = static_cast<float>(std::clamp(t - 2, 0.0, 1.0));
-    }
-  }
-  return out;
-}
-
 }  // namespace prism::reference

@@ -35,6 +35,8 @@ ValidationReport sampleReport() {
   fail.variants = {{"Custom/Shader", 1, "ForwardAdd", {"SPOT"}}};
   fail.metrics.maxSteps = 81.019;
   fail.metrics.overThreshold = 5520;
+  fail.metrics.worstX = 38;
+  fail.metrics.worstY = 55;
   fail.failures = {"max error 81.019/255 at (38, 55) is over 1.000/255 (5520 pixels, 36.800%)"};
   ValidationCase checks;
   checks.name = "Unlit-gamma-forwardbase";
@@ -62,6 +64,31 @@ void expectGolden(const std::string& text, const std::string& file) {
 TEST(ValidationReportFormat, MarkdownMatchesGolden) { expectGolden(reportMarkdown(sampleReport()), "report.expected.md"); }
 TEST(ValidationReportFormat, HtmlMatchesGolden) { expectGolden(reportHtml(sampleReport()), "report.expected.html"); }
 TEST(ValidationReportFormat, JsonMatchesGolden) { expectGolden(reportJson(sampleReport()), "report.expected.json"); }
+
+TEST(ValidationReportFormat, HtmlStartsWithTheFailuresAndLinksFullSizePictures) {
+  const std::string html = reportHtml(sampleReport());
+  const size_t failures = html.find("<h2>Failures</h2>");
+  ASSERT_NE(failures, std::string::npos);
+  EXPECT_LT(failures, html.find("<h2>Every case</h2>"));
+  EXPECT_NE(html.find("<a href=\"#Custom_Shader-gamma-forwardadd-spot\">"), failures);
+  EXPECT_NE(html.find("<a href=\"Custom_Shader-gamma-forwardadd-point.diff.png\"><img "
+                      "src=\"Custom_Shader-gamma-forwardadd-point.diff.png\""),
+            std::string::npos);
+  ValidationReport allPass = sampleReport();
+  allPass.cases.erase(allPass.cases.begin() + 1);
+  EXPECT_NE(reportHtml(allPass).find("<p>No case failed.</p>"), std::string::npos);
+}
+
+TEST(ValidationReportFormat, RenderCheckRowsPrintNoNumbersAgainstTheReference) {
+  ValidationCase checks = sampleReport().cases[2];
+  checks.metrics.maxSteps = 255;
+  checks.metrics.psnr = 5.9;
+  const std::string line = caseLine(checks);
+  EXPECT_EQ(line, "ok   Unlit-gamma-forwardbase  render checks only: finite values, objects drawn, no Vulkan validation "
+                  "message");
+  EXPECT_EQ(caseLine(sampleReport().cases[1]),
+            "FAIL Custom_Shader-gamma-forwardadd-spot  max  81.019/255  mean  0.0013/255  PSNR   97.5 dB");
+}
 
 TEST(ValidationReportFormat, PassesOnlyWithoutFailures) {
   ValidationReport r = sampleReport();

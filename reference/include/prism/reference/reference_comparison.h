@@ -58,8 +58,4 @@ double outputValue(double targetValue, scene::ColorSpace colorSpace);
 scene::Image displayImage(const scene::Image& target, scene::ColorSpace colorSpace);
 scene::Image displayImage(const ReferenceImage& reference);
 
-// Black (no error) through red and yellow to white at `fullScaleSteps`;
-// masked pixels dark blue, non-finite ones magenta.
-scene::Image errorHeatMap(const ReferenceComparison& comparison, double fullScaleSteps);
-
 }  // namespace prism::reference

@@ -13,6 +13,11 @@ namespace prism::validation {
 // "<case>.gpu.png", "<case>.reference.png", "<case>.diff.png" for kind "gpu", "reference", "diff".
 std::string imageFile(const ValidationCase& c, const std::string& kind);
 
+// One line per case for the terminal: "ok   NAME  max …/255  mean …/255  PSNR … dB", or for a
+// shader outside the standard model what its render checks checked (no numbers against a
+// reference it was not judged by).
+std::string caseLine(const ValidationCase& c);
+
 std::string reportMarkdown(const ValidationReport& report);
 std::string reportHtml(const ValidationReport& report);
 std::string reportJson(const ValidationReport& report);
