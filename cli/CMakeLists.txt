@@ -5,6 +5,7 @@ add_library(prism_cli_build
   command_line.cpp
   command_preamble.cpp
   diagnostics_output.cpp
+  progress_line.cpp
   shaderlib_location.cpp
   variants_report.cpp
   commands/compile_command.cpp

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "../command_preamble.h"
+#include "../progress_line.h"
 #include "commands.h"
 #include "prism/io/atomic_file.h"
 #include "prism/validation/report_format.h"
@@ -109,6 +110,8 @@ int runValidateCommand(const std::vector<std::string>& args) {
                                  : (fs::temp_directory_path() / ("prism-validate-" + std::to_string(::getpid()))).string();
   fs::create_directories(options.workDirectory, ignored);
 
+  ProgressLine progress(!parsed.has("json") && isatty(STDERR_FILENO), "cases");
+  options.progress = [&](size_t done, size_t total) { progress.update(done, total); };
   DiagnosticList diagnostics;
   const auto report = validation::validate(parsed.positional.empty() ? "" : parsed.positional[0], options, diagnostics);
   if (report && output) {
@@ -124,15 +127,14 @@ int runValidateCommand(const std::vector<std::string>& args) {
                           diagnostics);
   }
   if (temporary) fs::remove_all(options.workDirectory, ignored);
+  progress.erase();
   command.report(diagnostics);
   if (!report || diagnostics.hasErrors()) return kExitInputErrors;
   if (parsed.has("json")) {
     std::cout << validation::reportJson(*report);
   } else {
     for (const validation::ValidationCase& c : report->cases) {
-      std::printf("%-4s %-60s max %7.3f/255  mean %7.4f/255  PSNR %6.1f dB%s\n", c.passed() ? "ok" : "FAIL",
-                  c.name.c_str(), c.metrics.maxSteps, c.metrics.meanSteps, c.metrics.psnr,
-                  c.standardModel ? "" : "  (render checks)");
+      std::printf("%s\n", validation::caseLine(c).c_str());
       for (const std::string& f : c.failures) std::printf("     %s\n", f.c_str());
       for (const std::string& w : c.warnings) std::printf("     warning: %s\n", w.c_str());
     }

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <pty.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -29,9 +30,13 @@ void writeFile(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
 
-CommandResult runPrism(const std::vector<std::string>& args) {
+namespace {
+
+CommandResult run(const std::vector<std::string>& args, bool stderrOnTerminal) {
   int outPipe[2], errPipe[2];
-  if (pipe(outPipe) != 0 || pipe(errPipe) != 0) return {};
+  if (pipe(outPipe) != 0) return {};
+  // errPipe[0] reads, errPipe[1] is the child's stderr: a pipe, or a pseudo-terminal's two ends.
+  if (stderrOnTerminal ? openpty(&errPipe[0], &errPipe[1], nullptr, nullptr, nullptr) != 0 : pipe(errPipe) != 0) return {};
   const pid_t pid = fork();
   if (pid == 0) {
     dup2(outPipe[1], 1);
@@ -63,7 +68,7 @@ CommandResult runPrism(const std::vector<std::string>& args) {
       const ssize_t n = read(fds[i].fd, buffer, sizeof buffer);
       if (n > 0) {
         sinks[i]->append(buffer, static_cast<size_t>(n));
-      } else {
+      } else {  // end of file, or EIO from a terminal whose other end closed
         close(fds[i].fd);
         fds[i].fd = -1;
         --open;
@@ -75,5 +80,10 @@ CommandResult runPrism(const std::vector<std::string>& args) {
   result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return result;
 }
+
+}  // namespace
+
+CommandResult runPrism(const std::vector<std::string>& args) { return run(args, false); }
+CommandResult runPrismWithTerminalStderr(const std::vector<std::string>& args) { return run(args, true); }
 
 }  // namespace prism::test

@@ -14,6 +14,8 @@ struct CommandResult {
 
 // Runs `prism ARGS...` in the source tree, so paths in its output are relative.
 CommandResult runPrism(const std::vector<std::string>& args);
+// The same with stderr on a pseudo-terminal (isatty is true there), for progress lines.
+CommandResult runPrismWithTerminalStderr(const std::vector<std::string>& args);
 
 std::string readFileOrEmpty(const std::string& path);
 void writeFile(const std::string& path, const std::string& text);

@@ -8,12 +8,16 @@
 #include <stdlib.h>
 #include <unistd.h>
 
+#include <array>
+#include <cmath>
 #include <filesystem>
+#include <map>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 
 #include "example_scenes.h"
+#include "prism/scene/png.h"
 #include "run_command.h"
 
 namespace fs = std::filesystem;
@@ -134,6 +138,82 @@ TEST(Validate, UsageAndInputErrors) {
   EXPECT_NE(badScene.err.find("bad.scene.json: error: /"), std::string::npos) << badScene.err;
 }
 
+// The colour "Keyword Colours.shader" draws for a variant: one bit of a channel per keyword.
+std::array<int, 3> keywordColour(const std::vector<std::string>& keywords) {
+  double c[3] = {0.1, 0.1, 0.1};
+  const char* names[3] = {"RED", "GREEN", "BLUE"};
+  for (const std::string& k : keywords)
+    for (int i = 0; i < 3; ++i) {
+      if (k == std::string(names[i]) + "_HIGH") c[i] += 0.5;
+      if (k == std::string(names[i]) + "_LOW") c[i] += 0.25;
+    }
+  return {static_cast<int>(std::lround(c[0] * 255)), static_cast<int>(std::lround(c[1] * 255)),
+          static_cast<int>(std::lround(c[2] * 255))};
+}
+
+// The colour most pixels of a picture have (the objects' flat colour; the sky is a gradient).
+std::array<int, 3> commonestColour(const std::string& png) {
+  DiagnosticList diagnostics;
+  const auto image = scene::loadPng(png, diagnostics);
+  EXPECT_TRUE(image) << png;
+  std::map<std::array<int, 3>, int> counts;
+  if (image)
+    for (int y = 0; y < image->height; ++y)
+      for (int x = 0; x < image->width; ++x) {
+        const float* p = image->texel(x, y);
+        ++counts[{static_cast<int>(std::lround(p[0] * 255)), static_cast<int>(std::lround(p[1] * 255)),
+                  static_cast<int>(std::lround(p[2] * 255))}];
+      }
+  std::array<int, 3> best{-1, -1, -1};
+  int most = 0;
+  for (const auto& [colour, n] : counts)
+    if (n > most) most = n, best = colour;
+  return best;
+}
+
+TEST(Validate, EveryVariantOfAManyKeywordShaderHasItsOwnCaseAndPicture) {
+  const fs::path out = scratch("keywords");
+  const auto r = runPrism({"validate", "tests/fixtures/validation/Keyword Colours.shader", "--color-space", "gamma",
+                           "--size", "48x48", "--json", "-o", out.string()});
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  const nlohmann::json report = reportOf(r);
+  ASSERT_EQ(report["cases"].size(), 64u);  // 2^6 variants
+  const std::string html = readFileOrEmpty((out / "report.html").string());
+  std::set<std::string> names, pictures;
+  for (const auto& c : report["cases"]) {
+    const std::string name = c["name"];
+    EXPECT_TRUE(names.insert(name).second) << "two cases named " << name;
+    const std::string gpu = c["images"]["gpu"];
+    EXPECT_TRUE(pictures.insert(gpu).second) << "two cases show " << gpu;
+    // The picture is this variant's: its colour is the one its keywords make.
+    const auto keywords = c["variants"][0]["keywords"].get<std::vector<std::string>>();
+    EXPECT_EQ(commonestColour((out / gpu).string()), keywordColour(keywords)) << name;
+    // And the report's row for the case shows that picture.
+    const size_t row = html.find("<tr id=\"" + name + "\">");
+    ASSERT_NE(row, std::string::npos) << name;
+    const std::string cells = html.substr(row, html.find("</tr>", row) - row);
+    EXPECT_NE(cells.find("<a href=\"" + gpu + "\"><img src=\"" + gpu + "\""), std::string::npos) << cells;
+  }
+  fs::remove_all(out);
+}
+
+TEST(Validate, ShowsCasesDoneAndAnEtaOnATerminalOnly) {
+  const std::vector<std::string> args = {"validate", "examples/tutorial/My First Lighting Shader.shader",
+                                         "--color-space", "gamma", "--size", "32x32"};
+  const auto terminal = runPrismWithTerminalStderr(args);
+  ASSERT_EQ(terminal.exitCode, 0) << terminal.out << terminal.err;
+  for (int done = 1; done <= 7; ++done)
+    EXPECT_NE(terminal.err.find("\rcases " + std::to_string(done) + "/7"), std::string::npos) << terminal.err;
+  EXPECT_NE(terminal.err.find(", ETA "), std::string::npos) << terminal.err;
+  EXPECT_EQ(terminal.err.find("cases 1/7, ETA"), std::string::npos) << "no ETA from the first case alone";
+  // Erased before the results: the line ends in "clear to end of line".
+  EXPECT_EQ(terminal.err.substr(terminal.err.size() - 4), "\r\033[K") << terminal.err;
+  EXPECT_NE(terminal.out.find("validation passed"), std::string::npos);
+
+  const auto piped = runPrism(args);
+  EXPECT_EQ(piped.exitCode, 0);
+  EXPECT_EQ(piped.err, "");
+}
 
 class ValidateScene : public testing::TestWithParam<std::string> {};
 
