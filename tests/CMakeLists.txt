@@ -48,7 +48,10 @@ add_executable(prism_unit_tests
   unit/reference_test.cpp
   unit/validation_report_test.cpp
   unit/heat_map_test.cpp
+  unit/accuracy_plot_test.cpp
+  ${PROJECT_SOURCE_DIR}/bench/accuracy/accuracy_plot.cpp
 )
+target_include_directories(prism_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 target_link_libraries(prism_unit_tests PRIVATE prism_cli prism_runtime prism_reference prism_test_support GTest::gtest_main prism_warnings)
 gtest_discover_tests(prism_unit_tests DISCOVERY_TIMEOUT 60)
 # prism_add_shaders in this tree: the tutorial shader, stripped to the

@@ -94,21 +94,35 @@ struct Configuration {
   int falloffSize = 1024;
   scene::TexelPrecision falloffPrecision = scene::TexelPrecision::Float32;
   bool halfPrecision = false;  // prism compile --half: real 16-bit half in the lighting
+  MarkerShape shape = MarkerShape::Circle;  // in the plot: light counts circles, falloff 8-bit squares and
+  int colour = 0;                           // 16f diamonds coloured by size, half triangles
 };
 
 std::vector<Configuration> configurations() {
-  std::vector<Configuration> out = {{"all pixel"}, {"pixel 4", 4}, {"pixel 1", 1}, {"pixel 0", 0}, {"SH only", 0, 0}};
-  for (int size : {16, 64, 256, 1024})
+  const scene::TexelPrecision f32 = scene::TexelPrecision::Float32;
+  const MarkerShape circle = MarkerShape::Circle;
+  std::vector<Configuration> out = {{"all pixel", 64, 4, 1024, f32, false, circle, 0},
+                                    {"pixel 4", 4, 4, 1024, f32, false, circle, 1},
+                                    {"pixel 1", 1, 4, 1024, f32, false, circle, 2},
+                                    {"pixel 0", 0, 4, 1024, f32, false, circle, 3},
+                                    {"SH only", 0, 0, 1024, f32, false, circle, 5}};
+  const std::pair<int, int> sizes[] = {{16, 5}, {64, 1}, {256, 4}, {1024, 6}};  // size, colour
+  for (auto [size, colour] : sizes)
     for (auto [precision, label] : {std::pair{scene::TexelPrecision::Unorm8, "8-bit"}, std::pair{scene::TexelPrecision::Float16, "16f"}})
-      out.push_back({"all pixel, falloff " + std::to_string(size) + " " + label, 64, 4, size, precision});
-  out.push_back({"all pixel, half", 64, 4, 1024, scene::TexelPrecision::Float32, true});
-  out.push_back({"pixel 4, half", 4, 4, 1024, scene::TexelPrecision::Float32, true});
+      out.push_back({"all pixel, falloff " + std::to_string(size) + " " + label, 64, 4, size, precision, false,
+                     precision == scene::TexelPrecision::Unorm8 ? MarkerShape::Square : MarkerShape::Diamond, colour});
+  out.push_back({"all pixel, half", 64, 4, 1024, f32, true, MarkerShape::Triangle, 0});
+  out.push_back({"pixel 4, half", 4, 4, 1024, f32, true, MarkerShape::Triangle, 1});
   return out;
 }
 
 struct Row {
   int lights = 0;
   std::string configuration;
+  MarkerShape shape = MarkerShape::Circle;
+  int colour = 0;
+  std::vector<double> roundMs;  // each round's median
+  double ratioLow = 0, ratioHigh = 0;  // the smallest and largest of the rounds' ratios
   size_t drawCalls = 0;
   double frameMs = 0, ratio = 0;
   std::vector<double> frameSeconds;  // every timed frame of every round
@@ -146,6 +160,9 @@ std::optional<Row> measure(const scene::Scene& base, const Configuration& c, int
   }
   Row r;
   r.configuration = c.name;
+  r.shape = c.shape;
+  r.colour = c.colour;
+  r.roundMs = {medianMs(frameSeconds)};
   r.drawCalls = result->stats.drawCalls;
   r.frameSeconds = frameSeconds;
   if (truth) r.error = reference::compareWithReference(result->image, *truth, {1, true}).metrics;
@@ -204,29 +221,39 @@ int main(int argc, char** argv) {
         } else {
           std::vector<double>& all = rows[row].frameSeconds;
           all.insert(all.end(), r->frameSeconds.begin(), r->frameSeconds.end());
+          rows[row].roundMs.push_back(r->roundMs[0]);
         }
         ++row;
       }
     }
   }
   double allPixelMs = 0;
+  const Row* allPixel = nullptr;  // of the same scene: it comes first
   for (Row& r : rows) {
     r.frameMs = medianMs(r.frameSeconds);
-    if (r.configuration == "all pixel") allPixelMs = r.frameMs;
+    if (r.configuration == "all pixel") allPixelMs = r.frameMs, allPixel = &r;
     r.ratio = r.frameMs / allPixelMs;
+    // The spread over rounds: each round's ratio against that round's all pixel.
+    r.ratioLow = r.ratioHigh = r.ratio;
+    for (size_t k = 0; k < r.roundMs.size(); ++k) {
+      const double ratio = r.roundMs[k] / allPixel->roundMs[k];
+      r.ratioLow = k == 0 ? ratio : std::min(r.ratioLow, ratio);
+      r.ratioHigh = k == 0 ? ratio : std::max(r.ratioHigh, ratio);
+    }
     std::fprintf(stderr, "%2d lights  %-32s %3zu draws  %7.2f ms  x%.2f  mean %.4f max %.2f steps\n", r.lights,
                  r.configuration.c_str(), r.drawCalls, r.frameMs, r.ratio, r.error.meanSteps, r.error.maxSteps);
   }
   std::ofstream csv(csvPath);
-  csv << "lights,configuration,draw_calls,frame_ms,time_vs_all_pixel,mean_linear,max_linear,mean_steps,max_steps\n";
+  csv << "lights,configuration,draw_calls,frame_ms,time_vs_all_pixel,time_vs_all_pixel_min,time_vs_all_pixel_max,"
+         "mean_linear,max_linear,mean_steps,max_steps\n";
   std::vector<PlotPoint> points;
   for (const Row& r : rows) {
     char line[400];
-    std::snprintf(line, sizeof line, "%d,\"%s\",%zu,%.3f,%.3f,%.6f,%.6f,%.4f,%.3f\n", r.lights, r.configuration.c_str(),
-                  r.drawCalls, r.frameMs, r.ratio, r.error.meanLinear, r.error.maxLinear, r.error.meanSteps,
+    std::snprintf(line, sizeof line, "%d,\"%s\",%zu,%.3f,%.3f,%.3f,%.3f,%.6f,%.6f,%.4f,%.3f\n", r.lights,
+                  r.configuration.c_str(), r.drawCalls, r.frameMs, r.ratio, r.ratioLow, r.ratioHigh, r.error.meanLinear, r.error.maxLinear, r.error.meanSteps,
                   r.error.maxSteps);
     csv << line;
-    points.push_back({r.configuration, r.lights, r.ratio, r.error.meanSteps});
+    points.push_back({r.configuration, r.shape, r.colour, r.lights, r.ratio, r.ratioLow, r.ratioHigh, r.error.meanSteps});
   }
   DiagnosticList d;
   if (!writeAccuracyPlot(points, plotPath, d)) return 1;

@@ -1,95 +1,138 @@
 #include "accuracy_plot.h"
 
-#include <stb/stb_easy_font.h>
-
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
-#include "prism/scene/image.h"
+#include "prism/scene/image_drawing.h"
 #include "prism/scene/png.h"
 
 namespace {
 
 using prism::scene::Image;
+using prism::scene::Rgb;
+using prism::scene::drawText;
+using prism::scene::fillRect;
 
-struct Rgb {
-  float r, g, b;
-};
+constexpr double kLogMin = -3, kLogMax = 2;  // 0.001 .. 100 steps
+constexpr int kLegendWidth = 330;
 
-void fill(Image& image, int x0, int y0, int x1, int y1, Rgb c) {
-  for (int y = std::max(y0, 0); y < std::min(y1, image.height); ++y)
-    for (int x = std::max(x0, 0); x < std::min(x1, image.width); ++x) {
-      float* p = image.texel(x, y);
-      p[0] = c.r, p[1] = c.g, p[2] = c.b, p[3] = 1;
+// Okabe and Ito's colour-blind safe palette, without its yellow (unreadable on white).
+Rgb palette(int i) {
+  static const Rgb colours[] = {{0, 0, 0},         {0.9f, 0.6f, 0},     {0.34f, 0.71f, 0.91f}, {0, 0.62f, 0.45f},
+                                {0, 0.45f, 0.7f},  {0.84f, 0.37f, 0},   {0.8f, 0.47f, 0.65f}};
+  return colours[static_cast<size_t>(i) % (sizeof colours / sizeof colours[0])];
+}
+
+void marker(Image& image, int x, int y, MarkerShape shape, Rgb c, bool hollow) {
+  const int r = 5;
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx) {
+      bool inside = false, edge = false;
+      switch (shape) {
+        case MarkerShape::Circle:
+          inside = dx * dx + dy * dy <= r * r;
+          edge = inside && dx * dx + dy * dy > (r - 2) * (r - 2);
+          break;
+        case MarkerShape::Square:
+          inside = std::abs(dx) <= r - 1 && std::abs(dy) <= r - 1;
+          edge = inside && (std::abs(dx) > r - 3 || std::abs(dy) > r - 3);
+          break;
+        case MarkerShape::Diamond:
+          inside = std::abs(dx) + std::abs(dy) <= r + 1;
+          edge = inside && std::abs(dx) + std::abs(dy) > r - 2;
+          break;
+        case MarkerShape::Triangle:  // pointing up
+          inside = dy >= -r && dy <= r - 1 && 2 * std::abs(dx) <= dy + r;
+          edge = inside && (dy > r - 3 || 2 * std::abs(dx) > dy + r - 4);
+          break;
+      }
+      if (inside && (!hollow || edge)) fillRect(image, x + dx, y + dy, x + dx + 1, y + dy + 1, c);
     }
-}
-
-// stb_easy_font emits quads of 4 vertices (x, y, z, colour) per glyph stroke; scale 2.
-void text(Image& image, int x, int y, const std::string& s, Rgb c) {
-  static char buffer[200000];
-  char copy[256];
-  std::snprintf(copy, sizeof copy, "%s", s.c_str());
-  const int quads = stb_easy_font_print(0, 0, copy, nullptr, buffer, sizeof buffer);
-  const float* v = reinterpret_cast<const float*>(buffer);
-  for (int q = 0; q < quads; ++q) {
-    const float* a = v + q * 16;  // 4 vertices × 4 floats (x, y, z, rgba bytes)
-    fill(image, x + static_cast<int>(a[0] * 2), y + static_cast<int>(a[1] * 2), x + static_cast<int>(a[8] * 2),
-         y + static_cast<int>(a[9] * 2), c);
-  }
-}
-
-Rgb palette(size_t i) {
-  static const Rgb colours[] = {{0.1f, 0.1f, 0.1f}, {0.85f, 0.1f, 0.1f}, {0.1f, 0.5f, 0.1f}, {0.1f, 0.2f, 0.85f},
-                                {0.6f, 0.1f, 0.7f}, {0.95f, 0.55f, 0.0f}, {0.0f, 0.65f, 0.65f}, {0.55f, 0.35f, 0.1f},
-                                {0.9f, 0.3f, 0.6f}, {0.4f, 0.4f, 0.4f}, {0.5f, 0.7f, 0.0f}, {0.2f, 0.6f, 1.0f},
-                                {1.0f, 0.8f, 0.1f},   {0.55f, 0.0f, 0.25f}, {0.3f, 0.85f, 0.55f}};
-  return colours[i % (sizeof colours / sizeof colours[0])];
 }
 
 }  // namespace
 
-bool writeAccuracyPlot(const std::vector<PlotPoint>& points, const std::string& path, prism::DiagnosticList& diagnostics) {
-  const int width = 1100, height = 700, left = 90, right = 760, top = 40, bottom = 620;
-  Image image = prism::scene::solidImage(width, height, 1, 1, 1, 1);
-  std::vector<std::string> names;
-  double maxRatio = 1;
-  for (const PlotPoint& p : points) {
-    if (std::find(names.begin(), names.end(), p.configuration) == names.end()) names.push_back(p.configuration);
-    maxRatio = std::max(maxRatio, p.timeRatio);
-  }
-  maxRatio = std::ceil(maxRatio * 5) / 5;
-  const double logMin = -3, logMax = 2;  // 0.001 .. 100 steps
-  const auto px = [&](double ratio) { return left + static_cast<int>((right - left) * ratio / maxRatio); };
-  const auto py = [&](double steps) {
-    const double l = std::clamp(std::log10(std::max(steps, 1e-3)), logMin, logMax);
-    return bottom - static_cast<int>((bottom - top) * (l - logMin) / (logMax - logMin));
-  };
-  const Rgb black{0, 0, 0}, grid{0.88f, 0.88f, 0.88f};
+int PlotLayout::x(double ratio) const { return left + static_cast<int>((right - left) * ratio / maxRatio); }
+
+int PlotLayout::y(double steps) const {
+  if (!(steps >= std::pow(10.0, kLogMin))) return floorBand;
+  const double l = std::min(std::log10(steps), kLogMax);
+  return bottom - static_cast<int>((bottom - top) * (l - kLogMin) / (kLogMax - kLogMin));
+}
+
+PlotLayout plotLayout(const std::vector<PlotPoint>& points) {
+  PlotLayout l;
+  for (const PlotPoint& p : points) l.maxRatio = std::max({l.maxRatio, p.timeRatio, p.ratioHigh});
+  l.maxRatio = std::ceil(l.maxRatio * 5 + 0.25) / 5;  // room for a label right of the last point
+  l.legendLeft = l.width - kLegendWidth;
+  l.right = l.legendLeft - 30;
+  l.floorBand = l.bottom + 22;
+  return l;
+}
+
+Image drawAccuracyPlot(const std::vector<PlotPoint>& points) {
+  const PlotLayout l = plotLayout(points);
+  Image image = prism::scene::solidImage(l.width, l.height, 1, 1, 1, 1);
+  const Rgb black{0, 0, 0}, grid{0.88f, 0.88f, 0.88f}, band{0.95f, 0.95f, 0.95f};
+  fillRect(image, l.left, l.bottom + 10, l.right, l.floorBand + 12, band);
+  drawText(image, 4, l.floorBand - 6, "<0.001", black, 2);
   for (int e = -3; e <= 2; ++e) {
-    fill(image, left, py(std::pow(10, e)), right, py(std::pow(10, e)) + 1, grid);
-    text(image, 20, py(std::pow(10, e)) - 6, e >= 0 ? std::to_string(static_cast<int>(std::pow(10, e))) : "1e" + std::to_string(e), black);
+    const int y = l.y(std::pow(10, e));
+    fillRect(image, l.left, y, l.right, y + 1, grid);
+    drawText(image, 10, y - 6, e >= 0 ? std::to_string(static_cast<int>(std::pow(10, e))) : "1e" + std::to_string(e), black, 2);
   }
-  for (double r = 0; r <= maxRatio + 1e-9; r += 0.2) {
-    fill(image, px(r), top, px(r) + 1, bottom, grid);
+  const int axisBottom = l.floorBand + 12;
+  for (double r = 0; r <= l.maxRatio + 1e-9; r += 0.2) {
+    fillRect(image, l.x(r), l.top, l.x(r) + 1, axisBottom, grid);
     char label[16];
     std::snprintf(label, sizeof label, "%.1f", r);
-    text(image, px(r) - 10, bottom + 10, label, black);
+    drawText(image, l.x(r) - 10, axisBottom + 10, label, black, 2);
   }
-  fill(image, left, top, left + 2, bottom, black);
-  fill(image, left, bottom - 1, right, bottom + 1, black);
-  text(image, left + 120, bottom + 40, "frame time / all pixel lights (same scene, same run)", black);
-  text(image, 10, 10, "mean error vs ground truth, 8-bit output steps (log)", black);
+  fillRect(image, l.left, l.top, l.left + 2, axisBottom, black);
+  fillRect(image, l.left, axisBottom - 1, l.right, axisBottom + 1, black);
+  drawText(image, l.left + 60, axisBottom + 40, "frame time / all pixel lights (same scene, same round; bar: min..max of rounds)",
+           black, 2);
+  drawText(image, 10, 10, "mean error vs ground truth, 8-bit output steps (log)", black, 2);
+
+  // Error bars first, so markers stay on top.
   for (const PlotPoint& p : points) {
-    const size_t i = std::find(names.begin(), names.end(), p.configuration) - names.begin();
-    const int x = px(p.timeRatio), y = py(p.meanSteps);
-    fill(image, x - 4, y - 4, x + 5, y + 5, palette(i));
-    text(image, x + 6, y - 6, std::to_string(p.lights), palette(i));
+    if (!(p.ratioHigh > p.ratioLow)) continue;
+    const int y = l.y(p.meanSteps), x0 = l.x(p.ratioLow), x1 = l.x(p.ratioHigh);
+    const Rgb c = palette(p.colour);
+    fillRect(image, x0, y, x1 + 1, y + 1, c);
+    fillRect(image, x0, y - 3, x0 + 1, y + 4, c);
+    fillRect(image, x1, y - 3, x1 + 1, y + 4, c);
   }
-  text(image, right + 20, top, "configuration (n = lights)", black);
-  for (size_t i = 0; i < names.size(); ++i) {
-    const int y = top + 30 + static_cast<int>(i) * 26;
-    fill(image, right + 20, y, right + 32, y + 12, palette(i));
-    text(image, right + 40, y - 2, names[i], black);
+  for (const PlotPoint& p : points) {
+    const int x = l.x(p.timeRatio), y = l.y(p.meanSteps);
+    const bool belowFloor = !(p.meanSteps >= 1e-3);
+    const Rgb c = palette(p.colour);
+    marker(image, x, y, p.shape, c, belowFloor);
+    if (belowFloor) {  // a down arrow: the value is somewhere below the axis
+      fillRect(image, x, y + 6, x + 1, y + 11, c);
+      fillRect(image, x - 2, y + 9, x + 3, y + 10, c);
+    }
+    const std::string n = std::to_string(p.lights);
+    const int tx = x + 8 + prism::scene::textWidth(n) < l.right ? x + 8 : x - 8 - prism::scene::textWidth(n);
+    drawText(image, tx, y - 3, n, c);
   }
-  return prism::scene::writePng(image, path, diagnostics);
+  // The legend, in its own column.
+  drawText(image, l.legendLeft, l.top, "configuration", black, 2);
+  drawText(image, l.legendLeft, l.top + 18, "(number: lights; hollow", black, 2);
+  drawText(image, l.legendLeft, l.top + 36, "with arrow: below 0.001)", black, 2);
+  std::vector<const PlotPoint*> series;
+  for (const PlotPoint& p : points)
+    if (std::none_of(series.begin(), series.end(), [&](const PlotPoint* s) { return s->configuration == p.configuration; }))
+      series.push_back(&p);
+  for (size_t i = 0; i < series.size(); ++i) {
+    const int y = l.top + 68 + static_cast<int>(i) * 26;
+    marker(image, l.legendLeft + 6, y + 6, series[i]->shape, palette(series[i]->colour), false);
+    drawText(image, l.legendLeft + 20, y - 1, series[i]->configuration, black, 2);
+  }
+  return image;
+}
+
+bool writeAccuracyPlot(const std::vector<PlotPoint>& points, const std::string& path, prism::DiagnosticList& diagnostics) {
+  return prism::scene::writePng(drawAccuracyPlot(points), path, diagnostics);
 }
