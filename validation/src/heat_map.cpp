@@ -71,7 +71,7 @@ scene::Image heatMap(const reference::ReferenceComparison& comparison, double th
   }
 
   // The scale bar: left edge 0.001× the threshold, right edge 100×, a tick per decade.
-  const int left = 12, right = width - 18;
+  const int left = 12, right = width - 26;
   for (int x = left; x < right; ++x)
     scene::fillRect(out, x, barTop, x + 1, barTop + barHeight, inferno(double(x - left) / (right - left - 1)));
   for (int d = 0; d <= kDecadesBelow + kDecadesAbove; ++d) {
