@@ -5,7 +5,8 @@
 // reference's ground truth (every light per pixel, exact falloff), edges
 // masked.
 //
-//   build/bin/prism_accuracy_bench [frames] [out.csv] [plot.png]
+//   build/bin/prism_accuracy_bench [frames] [out.csv] [plot.png] [rounds]
+//   build/bin/prism_accuracy_bench --plot in.csv plot.png   (draws a measured CSV again)
 
 #include <algorithm>
 #include <cstdio>
@@ -169,9 +170,35 @@ std::optional<Row> measure(const scene::Scene& base, const Configuration& c, int
   return r;
 }
 
+// The plot of a CSV this program wrote, its markers from configurations() by name.
+int plotFromCsv(const std::string& csvPath, const std::string& plotPath) {
+  std::ifstream csv(csvPath);
+  std::string line;
+  std::getline(csv, line);  // header
+  std::vector<PlotPoint> points;
+  while (std::getline(csv, line)) {
+    const size_t open = line.find('"'), close = line.find('"', open + 1);
+    if (open == std::string::npos || close == std::string::npos) continue;
+    PlotPoint p;
+    p.lights = std::atoi(line.c_str());
+    p.configuration = line.substr(open + 1, close - open - 1);
+    size_t drawCalls = 0;
+    double frameMs = 0, meanLinear = 0, maxLinear = 0;
+    if (std::sscanf(line.c_str() + close + 1, ",%zu,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &drawCalls, &frameMs, &p.timeRatio,
+                    &p.ratioLow, &p.ratioHigh, &meanLinear, &maxLinear, &p.meanSteps) != 8)
+      continue;
+    for (const Configuration& c : configurations())
+      if (c.name == p.configuration) p.shape = c.shape, p.colour = c.colour;
+    points.push_back(p);
+  }
+  DiagnosticList d;
+  return !points.empty() && writeAccuracyPlot(points, plotPath, d) ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 4 && std::string(argv[1]) == "--plot") return plotFromCsv(argv[2], argv[3]);
   const int frames = argc > 1 ? std::max(3, std::atoi(argv[1])) : 15;
   const std::string csvPath = argc > 2 ? argv[2] : "accuracy.csv";
   const std::string plotPath = argc > 3 ? argv[3] : "accuracy-plot.png";

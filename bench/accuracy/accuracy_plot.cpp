@@ -63,7 +63,9 @@ int PlotLayout::y(double steps) const {
 
 PlotLayout plotLayout(const std::vector<PlotPoint>& points) {
   PlotLayout l;
-  for (const PlotPoint& p : points) l.maxRatio = std::max({l.maxRatio, p.timeRatio, p.ratioHigh});
+  // The medians set the range; a round far slower than the rest would squash
+  // every point to the left, so its bar is cut at the edge with an arrow.
+  for (const PlotPoint& p : points) l.maxRatio = std::max(l.maxRatio, p.timeRatio);
   l.maxRatio = std::ceil(l.maxRatio * 5 + 0.25) / 5;  // room for a label right of the last point
   l.legendLeft = l.width - kLegendWidth;
   l.right = l.legendLeft - 30;
@@ -83,7 +85,8 @@ Image drawAccuracyPlot(const std::vector<PlotPoint>& points) {
     drawText(image, 10, y - 6, e >= 0 ? std::to_string(static_cast<int>(std::pow(10, e))) : "1e" + std::to_string(e), black, 2);
   }
   const int axisBottom = l.floorBand + 12;
-  for (double r = 0; r <= l.maxRatio + 1e-9; r += 0.2) {
+  const double step = l.maxRatio <= 2.6 ? 0.2 : l.maxRatio <= 6 ? 0.5 : 1;
+  for (double r = 0; r <= l.maxRatio + 1e-9; r += step) {
     fillRect(image, l.x(r), l.top, l.x(r) + 1, axisBottom, grid);
     char label[16];
     std::snprintf(label, sizeof label, "%.1f", r);
@@ -91,18 +94,20 @@ Image drawAccuracyPlot(const std::vector<PlotPoint>& points) {
   }
   fillRect(image, l.left, l.top, l.left + 2, axisBottom, black);
   fillRect(image, l.left, axisBottom - 1, l.right, axisBottom + 1, black);
-  drawText(image, l.left + 60, axisBottom + 40, "frame time / all pixel lights (same scene, same round; bar: min..max of rounds)",
+  drawText(image, l.left + 60, axisBottom + 40, "frame time / all pixel lights (same scene, same round; bar: min..max of rounds, arrow: beyond)",
            black, 2);
   drawText(image, 10, 10, "mean error vs ground truth, 8-bit output steps (log)", black, 2);
 
   // Error bars first, so markers stay on top.
   for (const PlotPoint& p : points) {
     if (!(p.ratioHigh > p.ratioLow)) continue;
-    const int y = l.y(p.meanSteps), x0 = l.x(p.ratioLow), x1 = l.x(p.ratioHigh);
+    const bool cut = p.ratioHigh > l.maxRatio;
+    const int y = l.y(p.meanSteps), x0 = l.x(p.ratioLow), x1 = l.x(std::min(p.ratioHigh, l.maxRatio));
     const Rgb c = palette(p.colour);
     fillRect(image, x0, y, x1 + 1, y + 1, c);
     fillRect(image, x0, y - 3, x0 + 1, y + 4, c);
-    fillRect(image, x1, y - 3, x1 + 1, y + 4, c);
+    if (!cut) fillRect(image, x1, y - 3, x1 + 1, y + 4, c);
+    for (int k = 0; cut && k < 4; ++k) fillRect(image, x1 - k, y - k, x1 - k + 1, y + k + 1, c);  // an arrowhead
   }
   for (const PlotPoint& p : points) {
     const int x = l.x(p.timeRatio), y = l.y(p.meanSteps);

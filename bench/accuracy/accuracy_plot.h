@@ -1,7 +1,8 @@
 #pragma once
 // The error-against-cost plot of docs/ACCURACY.md, drawn into a PNG: frame
 // time relative to all pixel lights on x, with a bar from the smallest to the
-// largest ratio of the repeated rounds; mean error in 8-bit output steps on a
+// largest ratio of the repeated rounds (cut with an arrow past the medians'
+// range); mean error in 8-bit output steps on a
 // log scale on y, values below the axis floor (0.001) in a band under it
 // with a down arrow. Each configuration has its own marker (shape and colour,
 // colour-blind safe), named in a legend beside the axes; each point is

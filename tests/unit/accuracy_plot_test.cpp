@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 
 #include "accuracy/accuracy_plot.h"
@@ -28,7 +29,8 @@ TEST(AccuracyPlot, TheLegendIsBesideTheAxesAndEveryBarFitsInThem) {
   const PlotLayout l = plotLayout(points);
   EXPECT_LT(l.right, l.legendLeft);
   for (const PlotPoint& p : points) {
-    EXPECT_LT(l.x(p.ratioHigh) + 20, l.right) << p.configuration;  // the bar and its label
+    EXPECT_LE(l.x(std::min(p.ratioHigh, l.maxRatio)), l.right) << p.configuration;
+    EXPECT_LT(l.x(p.timeRatio) + 20, l.right) << p.configuration;  // the point and its label
     EXPECT_GT(l.x(p.ratioLow), l.left) << p.configuration;
   }
   const prism::scene::Image image = drawAccuracyPlot(points);
@@ -36,7 +38,7 @@ TEST(AccuracyPlot, TheLegendIsBesideTheAxesAndEveryBarFitsInThem) {
   const PlotPoint& slow = points[2];
   const int y = l.y(slow.meanSteps);
   EXPECT_FALSE(isWhite(image, l.x(slow.ratioLow) + 1, y));
-  EXPECT_FALSE(isWhite(image, l.x(slow.ratioHigh) - 1, y));
+  EXPECT_FALSE(isWhite(image, l.x(std::min(slow.ratioHigh, l.maxRatio)) - 1, y));
   if (const char* dir = std::getenv("PRISM_PLOT_OUT")) {  // to look at it
     prism::DiagnosticList d;
     prism::scene::writePng(image, std::string(dir) + "/accuracy-plot-test.png", d);
