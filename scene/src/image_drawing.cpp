@@ -25,7 +25,7 @@ void outlineRect(Image& image, int x0, int y0, int x1, int y1, int t, Rgb c) {
 // stb_easy_font emits one quad (4 vertices of x, y, z, rgba bytes) per stroke.
 void drawText(Image& image, int x, int y, const std::string& text, Rgb c, int scale) {
   std::string copy = text.substr(0, 255);
-  std::vector<char> buffer(copy.size() * 270 + 64);  // stb's bound: about 270 bytes per character
+  std::vector<char> buffer(copy.size() * 1024 + 1024);  // up to 16 strokes of 64 bytes per character
   const int quads = stb_easy_font_print(0, 0, copy.data(), nullptr, buffer.data(), static_cast<int>(buffer.size()));
   const float* v = reinterpret_cast<const float*>(buffer.data());
   for (int q = 0; q < quads; ++q) {

@@ -55,7 +55,7 @@ TEST(HeatMap, RingsTheWorstPixelAndAddsAScaleBar) {
   // The bar runs from the scale's bottom (left) to its top (right).
   const int barY = 256 + 6 + 7;
   EXPECT_LT(luminance({map.texel(14, barY)[0], map.texel(14, barY)[1], map.texel(14, barY)[2]}), 0.01);
-  const float* top = map.texel(256 - 20, barY);
+  const float* top = map.texel(256 - 28, barY);  // the bar ends 26 pixels before the edge
   EXPECT_GT(luminance({top[0], top[1], top[2]}), 0.9);
 }
 
