@@ -1,5 +1,7 @@
 #include "command_preamble.h"
 
+#include <unistd.h>
+
 #include <iostream>
 
 #include "commands/commands.h"
@@ -53,8 +55,28 @@ std::optional<int> readShaderSourceOptions(const CommandArguments& command, Unit
   return std::nullopt;
 }
 
+DiagnosticList CommandArguments::withWarningOptions(const DiagnosticList& diagnostics) const {
+  if (!noWarnings && !warningsAsErrors) return diagnostics;
+  DiagnosticList out;
+  bool dropping = false;
+  for (Diagnostic d : diagnostics) {
+    if (d.severity != Severity::Note) dropping = noWarnings && d.severity == Severity::Warning;
+    if (dropping) continue;
+    if (warningsAsErrors && d.severity == Severity::Warning) d.severity = Severity::Error;
+    out.add(std::move(d));
+  }
+  return out;
+}
+
+bool CommandArguments::failed(const DiagnosticList& diagnostics) const {
+  return withWarningOptions(diagnostics).hasErrors();
+}
+
 void CommandArguments::report(const DiagnosticList& diagnostics) const {
-  writeDiagnostics(std::cerr, diagnostics, diagnosticsFormat);
+  DiagnosticsStyle style;
+  style.format = diagnosticsFormat;
+  style.color = color;
+  writeDiagnostics(std::cerr, withWarningOptions(diagnostics), style);
 }
 
 CommandStart startCommand(const CommandSpec& spec, const std::vector<std::string>& args) {
@@ -63,12 +85,15 @@ CommandStart startCommand(const CommandSpec& spec, const std::vector<std::string
   arguments.command = spec.name;
   std::vector<OptionSpec> options = spec.options;
   options.push_back({"diagnostics-format", true});
+  options.push_back({"color", true});
   options.push_back({"help"});
   options.push_back({"h"});
   if (spec.shaderSources)
     for (const char* name : {"I", "D", "U", "unity-profile"}) options.push_back({name, true, true});
   if (spec.shaderSources)
     for (const char* name : {"unity-version", "tier"}) options.push_back({name, true});
+  if (spec.shaderSources)
+    for (const char* name : {"Werror", "w", "q", "v"}) options.push_back({name, false, true});
   if (spec.output != OutputOption::None) {
     options.push_back({"o", true});
     options.push_back({"output", true});
@@ -90,6 +115,20 @@ CommandStart startCommand(const CommandSpec& spec, const std::vector<std::string
   }
   if (auto text = parsed->value("diagnostics-format"); text && !parseDiagnosticsFormat(*text, arguments.diagnosticsFormat)) {
     start.exitNow = arguments.usageError("--diagnostics-format is text or json, got '" + *text + "'");
+    return start;
+  }
+  ColorChoice color = ColorChoice::Auto;
+  if (auto text = parsed->value("color"); text && !parseColorChoice(*text, color)) {
+    start.exitNow = arguments.usageError("--color is auto, always or never, got '" + *text + "'");
+    return start;
+  }
+  arguments.color = colorFor(color, STDERR_FILENO);
+  arguments.warningsAsErrors = parsed->has("Werror");
+  arguments.noWarnings = parsed->has("w");
+  arguments.quiet = parsed->has("q");
+  arguments.verbose = parsed->has("v");
+  if (arguments.quiet && arguments.verbose) {
+    start.exitNow = arguments.usageError("-q and -v contradict");
     return start;
   }
   const size_t positional = parsed->positional.size();

@@ -1,9 +1,10 @@
 #pragma once
 // What every `prism` subcommand reads the same way, in one place: -h/--help,
-// -o/--output, --diagnostics-format=text|json, the count of positional
-// arguments, and usage errors with one message shape and exit status 2; and
-// for the commands that preprocess shaders, -I, --unity-version,
-// --unity-profile, --tier, -D and -U (PRISM_SHADER_SOURCE_USAGE).
+// -o/--output, --diagnostics-format=text|json, --color=auto|always|never, the
+// count of positional arguments, and usage errors with one message shape and
+// exit status 2; and for the commands that preprocess shaders, -I,
+// --unity-version, --unity-profile, --tier, -D, -U, and glslc's -Werror, -w,
+// -q and -v (PRISM_SHADER_SOURCE_USAGE).
 
 #include <cstddef>
 #include <cstdint>
@@ -44,18 +45,33 @@ struct CommandSpec {
   "  --unity-profile FILE         add or replace a Unity version from a profile file (repeatable)\n" \
   "  --tier 1|2|3                 the graphics tier, for its macros (default 3)\n" \
   "  -D NAME[=VALUE]              define a macro after the profile's (repeatable; VALUE defaults to 1)\n" \
-  "  -U NAME                      remove a macro the profile or an earlier -D defines (repeatable)\n"
+  "  -U NAME                      remove a macro the profile or an earlier -D defines (repeatable)\n" \
+  "  -Werror                      treat warnings as errors\n" \
+  "  -w                           suppress warnings\n" \
+  "  -q                           quiet: print only diagnostics (no summary, no progress)\n" \
+  "  -v                           verbose: also the details (e.g. a pass's descriptor layout count)\n" \
+  "  --color WHEN                 colour diagnostics: auto (default: on a terminal, unless NO_COLOR\n" \
+  "                               is set), always or never\n"
 
 struct CommandArguments {
   std::string command;
   ParsedArguments parsed;             // the command's own options and the positional arguments
   std::optional<std::string> output;  // -o / --output
   DiagnosticsFormat diagnosticsFormat = DiagnosticsFormat::Text;
+  bool color = false;             // --color, resolved for stderr
+  bool warningsAsErrors = false;  // -Werror
+  bool noWarnings = false;        // -w
+  bool quiet = false;             // -q
+  bool verbose = false;           // -v
 
   // "prism COMMAND: message" and where to find the usage, on stderr; returns 2.
   int usageError(const std::string& message) const;
-  // The diagnostics on stderr in the chosen format.
+  // The diagnostics on stderr in the chosen format, after -w and -Werror.
   void report(const DiagnosticList& diagnostics) const;
+  // Whether `diagnostics` fail the command: an error, or with -Werror a warning.
+  bool failed(const DiagnosticList& diagnostics) const;
+  // -w drops warnings (and their notes), -Werror makes them errors.
+  DiagnosticList withWarningOptions(const DiagnosticList& diagnostics) const;
 };
 
 struct CommandStart {

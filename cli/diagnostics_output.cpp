@@ -1,8 +1,91 @@
 #include "diagnostics_output.h"
 
+#include <unistd.h>
+
+#include <cctype>
+#include <cstdlib>
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "prism/io/read_file.h"
 #include "variants_report.h"
 
 namespace prism::cli {
+namespace {
+
+// clang's colours: bold location and message, red errors, magenta warnings,
+// cyan notes, a green caret.
+constexpr const char* kBold = "\033[1m";
+constexpr const char* kReset = "\033[0m";
+constexpr const char* kGreen = "\033[1;32m";
+
+const char* severityColor(Severity severity) {
+  switch (severity) {
+    case Severity::Error: return "\033[1;31m";
+    case Severity::Warning: return "\033[1;35m";
+    case Severity::Note: return "\033[1;36m";
+  }
+  return "";
+}
+
+// The lines of the files diagnostics point into, each file read once (through
+// the one reader, io/read_file) for one batch of diagnostics.
+class SourceLines {
+ public:
+  const std::string* line(const std::string& file, int number) {
+    auto [it, inserted] = files_.try_emplace(file);
+    if (inserted) {
+      DiagnosticList ignored;  // a file that cannot be read shows no source line
+      if (std::optional<std::string> text = readSourceFile(file, ignored)) {
+        size_t start = 0;
+        while (start <= text->size()) {
+          size_t end = text->find('\n', start);
+          if (end == std::string::npos) end = text->size();
+          std::string one = text->substr(start, end - start);
+          if (!one.empty() && one.back() == '\r') one.pop_back();
+          it->second.push_back(std::move(one));
+          start = end + 1;
+        }
+      }
+    }
+    if (number < 1 || static_cast<size_t>(number) > it->second.size()) return nullptr;
+    return &it->second[number - 1];
+  }
+
+ private:
+  std::map<std::string, std::vector<std::string>> files_;
+};
+
+bool isWordChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+// How many columns from `column` (1-based) the caret line underlines: the
+// word (identifier or number) that starts there, else one. Diagnostics carry
+// a position, not a range; the token at it is the range a reader looks for.
+size_t underlineLength(const Diagnostic& d, const std::string& line) {
+  const size_t start = static_cast<size_t>(d.location.column - 1);
+  size_t end = start;
+  while (end < line.size() && isWordChar(line[end])) ++end;
+  return end > start ? end - start : 1;
+}
+
+// "   12 | text" and "      |     ^~~~": tabs before the caret are kept, so it
+// lines up however the terminal shows them; non-printable bytes become '?'.
+void writeSourceLine(std::ostream& out, const Diagnostic& d, const std::string& line, bool color) {
+  const std::string number = std::to_string(d.location.line);
+  const std::string gutter(std::max<size_t>(number.size(), 4), ' ');
+  std::string shown = line;
+  for (char& c : shown)
+    if (static_cast<unsigned char>(c) < 0x20 && c != '\t') c = '?';
+  out << std::string(gutter.size() - number.size(), ' ') << number << " | " << shown << '\n';
+  if (d.location.column < 1 || static_cast<size_t>(d.location.column) > line.size() + 1) return;
+  std::string caret = gutter + " | ";
+  for (size_t i = 0; i + 1 < static_cast<size_t>(d.location.column); ++i) caret += line[i] == '\t' ? '\t' : ' ';
+  const size_t length = underlineLength(d, line);
+  out << caret << (color ? kGreen : "") << '^' << std::string(length - 1, '~') << (color ? kReset : "") << '\n';
+}
+
+}  // namespace
 
 bool parseDiagnosticsFormat(const std::string& text, DiagnosticsFormat& format) {
   if (text == "text") format = DiagnosticsFormat::Text;
@@ -11,12 +94,43 @@ bool parseDiagnosticsFormat(const std::string& text, DiagnosticsFormat& format) 
   return true;
 }
 
-void writeDiagnostics(std::ostream& out, const DiagnosticList& diagnostics, DiagnosticsFormat format) {
-  if (format == DiagnosticsFormat::Json) {
+bool parseColorChoice(const std::string& text, ColorChoice& choice) {
+  if (text == "auto") choice = ColorChoice::Auto;
+  else if (text == "always") choice = ColorChoice::Always;
+  else if (text == "never") choice = ColorChoice::Never;
+  else return false;
+  return true;
+}
+
+bool colorFor(ColorChoice choice, int fd) {
+  if (choice != ColorChoice::Auto) return choice == ColorChoice::Always;
+  const char* noColor = std::getenv("NO_COLOR");
+  return isatty(fd) && (!noColor || !*noColor);
+}
+
+void writeDiagnostics(std::ostream& out, const DiagnosticList& diagnostics, const DiagnosticsStyle& style) {
+  if (style.format == DiagnosticsFormat::Json) {
     out << diagnosticsJson(diagnostics).dump(2) << '\n';
     return;
   }
-  for (const Diagnostic& d : diagnostics) out << formatDiagnostic(d) << '\n';
+  SourceLines sources;
+  for (const Diagnostic& d : diagnostics) {
+    if (!style.color) {
+      out << formatDiagnostic(d) << '\n';
+    } else {
+      // formatDiagnostic's text, in pieces: "LOCATION: " "SEVERITY: " "MESSAGE".
+      Diagnostic bare = d;
+      bare.message.clear();
+      const std::string head = formatDiagnostic(bare);  // "file:1:2: error: "
+      const std::string severity = std::string(severityName(d.severity)) + ": ";
+      const std::string location = head.substr(0, head.size() - severity.size());
+      out << kBold << location << kReset << severityColor(d.severity) << severity << kReset << kBold << d.message
+          << kReset << '\n';
+    }
+    if (!style.sourceLines || d.location.file.empty() || d.location.line < 1) continue;
+    if (const std::string* line = sources.line(d.location.file, d.location.line))
+      writeSourceLine(out, d, *line, style.color);
+  }
 }
 
 }  // namespace prism::cli

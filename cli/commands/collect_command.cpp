@@ -64,7 +64,7 @@ int runCollectCommand(const std::vector<std::string>& args) {
   const std::string text = collection ? collectionJson(*collection).dump(2) + "\n" : "";
   if (collection && !diagnostics.hasErrors()) writeFileAtomically(output, text, {output, 0, 0}, diagnostics);
   command.report(diagnostics);
-  if (!collection || diagnostics.hasErrors()) return kExitInputErrors;
+  if (!collection || command.failed(diagnostics)) return kExitInputErrors;
 
   if (parsed.has("json")) {
     std::cout << text;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <thread>
 
 #include "../command_preamble.h"
 #include "commands.h"
@@ -50,25 +51,54 @@ options:
 exit status: 0 success, 1 errors in the input, 2 bad usage
 )";
 
-// "[=====>      ] 12/40 programs, ETA 3s" on a terminal; nothing otherwise.
-class ProgressBar {
+// One line for the whole job on a terminal, rewritten in place:
+// "shader 3/8, programs 90/1536, ETA 12s". It is erased before anything else
+// is printed, so the scrollback keeps only the results.
+class ProgressLine {
  public:
-  explicit ProgressBar(bool enabled) : enabled_(enabled), start_(std::chrono::steady_clock::now()) {}
+  ProgressLine(bool enabled, size_t shaders, unsigned threads)
+      : enabled_(enabled), shaders_(shaders), threads_(threads ? threads : std::max(1u, std::thread::hardware_concurrency())) {}
+
+  void startShader(size_t index) {
+    shader_ = index;
+    warmDone_ = 0;
+  }
   void update(size_t done, size_t total) {
     if (!enabled_ || total == 0) return;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const double eta = done ? elapsed / done * (total - done) : 0;
-    const int width = 30;
-    const int filled = static_cast<int>(width * done / total);
-    std::string bar(filled, '=');
-    if (filled < width) bar += '>' + std::string(width - filled - 1, ' ');
-    std::fprintf(stderr, "\r[%s] %zu/%zu programs, ETA %.0fs ", bar.c_str(), done, total, eta);
-    if (done == total) std::fprintf(stderr, "\n");
+    const Clock::time_point now = Clock::now();
+    if (done == 1) warmDone_ = 0;
+    // The first program on each thread builds glslang's symbol tables and is
+    // several times slower than the rest: measure the rate after that wave.
+    if (warmDone_ == 0 && done >= std::min<size_t>(threads_, total)) {
+      warmDone_ = done;
+      warmAt_ = now;
+    }
+    std::string line = "shader " + std::to_string(shader_ + 1) + "/" + std::to_string(shaders_) + ", programs " +
+                       std::to_string(done) + "/" + std::to_string(total);
+    if (warmDone_ && done > warmDone_ && done < total) {
+      const double perProgram = std::chrono::duration<double>(now - warmAt_).count() / (done - warmDone_);
+      line += ", ETA " + std::to_string(static_cast<long>(perProgram * (total - done) + 0.5)) + "s";
+    }
+    std::fprintf(stderr, "\r%s\033[K", line.c_str());
+    shown_ = true;
+  }
+  // Clears the line (before output, and at the end).
+  void erase() {
+    if (!shown_) return;
+    std::fprintf(stderr, "\r\033[K");
+    std::fflush(stderr);
+    shown_ = false;
   }
 
  private:
+  using Clock = std::chrono::steady_clock;
   bool enabled_;
-  std::chrono::steady_clock::time_point start_;
+  size_t shaders_;
+  unsigned threads_;
+  size_t shader_ = 0;
+  size_t warmDone_ = 0;
+  Clock::time_point warmAt_;
+  bool shown_ = false;
 };
 
 const CommandSpec kCommand{
@@ -157,21 +187,25 @@ int runCompileCommand(const std::vector<std::string>& args) {
     return kExitInputErrors;
   }
 
-  ProgressBar progress(!json && isatty(STDERR_FILENO));
+  options.noteDescriptorLayouts = command.verbose;
+  ProgressLine progress(!json && !command.quiet && isatty(STDERR_FILENO), parsed.positional.size(), options.jobs);
   options.progress = [&](size_t done, size_t total) { progress.update(done, total); };
 
   bool anyErrors = false;
   nlohmann::ordered_json stats = nlohmann::ordered_json::array();
   CompileStats total;
-  for (const std::string& path : parsed.positional) {
+  for (size_t index = 0; index < parsed.positional.size(); ++index) {
+    const std::string& path = parsed.positional[index];
+    progress.startShader(index);
     DiagnosticList diagnostics;
     auto built = buildShader(path, options, output, diagnostics);
     const std::string manifest = output + "/" + manifestFileName(path);
     if (built && depfile)
       writeFileAtomically(*depfile, makeDepfile(manifest, built->dependencies), {*depfile, 0, 0}, diagnostics);
     diagnostics.sortByLocation();
+    progress.erase();
     command.report(diagnostics);
-    if (!built || diagnostics.hasErrors()) {
+    if (!built || command.failed(diagnostics)) {
       anyErrors = true;
       continue;
     }
@@ -190,15 +224,17 @@ int runCompileCommand(const std::vector<std::string>& args) {
                      {"bytes", s.bytes},
                      {"seconds", s.seconds},
                      {"compileSeconds", s.compileSeconds}});
-    if (!json && built->upToDate) {
+    if (json || command.quiet) continue;
+    if (built->upToDate) {
       std::cout << path << ": up to date -> " << manifest << "\n";
-    } else if (!json) {
+    } else {
       std::cout << path << ": " << s.variants << " variants";
       if (options.keepOnly) std::cout << " (" << s.strippedVariants << " stripped)";
       std::cout << ", " << s.uniqueStagePrograms << " unique stage programs ("
                 << s.compiled << " compiled, " << s.cacheHits << " from cache), " << s.blobs << " blobs, " << s.bytes
                 << " bytes -> " << manifest << "\n";
     }
+    std::cout.flush();
   }
   if (json) std::cout << (parsed.positional.size() == 1 && !stats.empty() ? stats[0] : stats).dump(2) << '\n';
   return anyErrors ? kExitInputErrors : kExitSuccess;

@@ -172,7 +172,7 @@ int runRenderCommand(const std::vector<std::string>& args) {
     }
   }
   command.report(diagnostics);
-  if (!result || diagnostics.hasErrors()) return kExitInputErrors;
+  if (!result || command.failed(diagnostics)) return kExitInputErrors;
   if (parsed.has("json"))
     std::cout << statsJson(*result).dump(2) << "\n";
   else if (parsed.has("stats"))

@@ -125,7 +125,7 @@ int runValidateCommand(const std::vector<std::string>& args) {
   }
   if (temporary) fs::remove_all(options.workDirectory, ignored);
   command.report(diagnostics);
-  if (!report || diagnostics.hasErrors()) return kExitInputErrors;
+  if (!report || command.failed(diagnostics)) return kExitInputErrors;
   if (parsed.has("json")) {
     std::cout << validation::reportJson(*report);
   } else {

@@ -99,7 +99,7 @@ int runVariantsCommand(const std::vector<std::string>& args) {
       if (sceneUse) report.sceneUse = sceneUse->find(report.shader->name);
     }
     report.diagnostics.sortByLocation();
-    anyErrors = anyErrors || report.diagnostics.hasErrors();
+    anyErrors = anyErrors || command.failed(report.diagnostics);
   }
 
   if (json) {

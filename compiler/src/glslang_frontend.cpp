@@ -104,6 +104,7 @@ class Includer : public glslang::TShader::Includer {
       if (n == name) return &message;
     return nullptr;
   }
+  bool anyFailed() const { return !failures_.empty(); }
 
  private:
   const IncludeResolver& resolver_;
@@ -129,7 +130,10 @@ int columnOf(const std::string& token, const std::string& file, int line, Source
 }
 
 // glslang's log: "ERROR: file:line: 'token' : message". Lines that only
-// summarize ("N compilation errors") are dropped.
+// summarize ("N compilation errors") are dropped, and so are the cascades of
+// a first error: a later error on the same line ("cannot convert from 'temp
+// void'" after an unknown variable) and, after an include that failed, the
+// "missing #endif" of the include guard glslang abandoned with it.
 void translateLog(const std::string& log, const std::string& fileName, SourceFileCache& files,
                   const Includer* includer, DiagnosticList& diagnostics) {
   static const std::regex entry(R"(^(ERROR|WARNING): (.*):(\d+): '(.*)' : (.*)$)");
@@ -137,6 +141,7 @@ void translateLog(const std::string& log, const std::string& fileName, SourceFil
   std::istringstream lines(log);
   std::string line;
   std::set<std::string> seen;  // glslang repeats some errors verbatim
+  std::set<std::pair<std::string, long long>> linesWithErrors;
   while (std::getline(lines, line)) {
     while (!line.empty() && (line.back() == ' ' || line.back() == '\r')) line.pop_back();
     std::smatch m;
@@ -152,6 +157,10 @@ void translateLog(const std::string& log, const std::string& fileName, SourceFil
     const std::string file = m[2];
     // A line beyond int (from a `#line` directive) is not worth an exception: clamp it.
     const long long parsedLine = std::strtoll(m[3].str().c_str(), nullptr, 10);
+    if (severity == Severity::Error) {
+      if (m[5] == "missing #endif" && includer && includer->anyFailed()) continue;
+      if (!linesWithErrors.emplace(file, parsedLine).second) continue;
+    }
     const int lineNumber = static_cast<int>(std::min<long long>(parsedLine, std::numeric_limits<int>::max()));
     const std::string token = m[4];
     std::string message = m[5];

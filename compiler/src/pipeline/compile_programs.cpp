@@ -1,5 +1,6 @@
 #include "prism/compiler/pipeline/compile_programs.h"
 
+#include <algorithm>
 #include <chrono>
 #include <mutex>
 
@@ -73,7 +74,16 @@ CompiledPrograms compilePrograms(const CompileProgramsInputs& inputs, const Comp
     const PassVariants& pass = inputs.shader.passes[job.pass];
     std::string variantText = variants::describeVariant(pass.variants.variants[job.variant], pass.variants.space);
     if (unique[u].jobCount > 1) variantText += " (and " + std::to_string(unique[u].jobCount - 1) + " more)";
-    reported.append(problems[u], diagnostics, stageNote(pass, job.stage, variantText));
+    ShaderStage stage = job.stage;
+    const auto firstError = std::find_if(problems[u].begin(), problems[u].end(),
+                                         [](const Diagnostic& d) { return d.severity == Severity::Error; });
+    if (firstError != problems[u].end() && inputs.preprocessed[unique[u].firstJob]) {
+      const PassProgram& program = *inputs.shader.programs[job.pass];
+      stage = stageHolding(*inputs.preprocessed[unique[u].firstJob], program.vertexEntry, program.fragmentEntry,
+                           firstError->location)
+                  .value_or(job.stage);
+    }
+    reported.append(problems[u], diagnostics, stageNote(pass, stage, variantText));
   }
   out.corruptCacheEntries = cache ? cache->corruptEntriesFound() : 0;
   return out;
