@@ -60,11 +60,17 @@ class SourceLines {
 bool isWordChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 
 // How many columns from `column` (1-based) the caret line underlines: the
-// word (identifier or number) that starts there, else one. Diagnostics carry
+// word (identifier, number, #directive or quoted string) that starts there,
+// else one. Diagnostics carry
 // a position, not a range; the token at it is the range a reader looks for.
 size_t underlineLength(const Diagnostic& d, const std::string& line) {
   const size_t start = static_cast<size_t>(d.location.column - 1);
   size_t end = start;
+  if (end < line.size() && line[end] == '"') {  // a string, to its closing quote
+    const size_t close = line.find('"', end + 1);
+    if (close != std::string::npos) return close + 1 - start;
+  }
+  if (end < line.size() && line[end] == '#') ++end;  // a directive: "#include"
   while (end < line.size() && isWordChar(line[end])) ++end;
   return end > start ? end - start : 1;
 }
@@ -76,7 +82,7 @@ void writeSourceLine(std::ostream& out, const Diagnostic& d, const std::string& 
   const std::string gutter(std::max<size_t>(number.size(), 4), ' ');
   std::string shown = line;
   for (char& c : shown)
-    if (static_cast<unsigned char>(c) < 0x20 && c != '\t') c = '?';
+    if ((static_cast<unsigned char>(c) < 0x20 && c != '\t') || c == 0x7f) c = '?';
   out << std::string(gutter.size() - number.size(), ' ') << number << " | " << shown << '\n';
   if (d.location.column < 1 || static_cast<size_t>(d.location.column) > line.size() + 1) return;
   std::string caret = gutter + " | ";
@@ -128,7 +134,8 @@ void writeDiagnostics(std::ostream& out, const DiagnosticList& diagnostics, cons
           << kReset << '\n';
     }
     if (!style.sourceLines || d.location.file.empty() || d.location.line < 1) continue;
-    if (const std::string* line = sources.line(d.location.file, d.location.line))
+    const std::string* line = sources.line(d.location.file, d.location.line);
+    if (line && line->find_first_not_of(" \t") != std::string::npos)  // an empty line shows nothing
       writeSourceLine(out, d, *line, style.color);
   }
 }

@@ -6,7 +6,7 @@ target_include_directories(prism_test_support PUBLIC support)
 target_compile_definitions(prism_test_support PUBLIC
   PRISM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PRISM_EXECUTABLE="$<TARGET_FILE:prism>")
-target_link_libraries(prism_test_support PUBLIC GTest::gtest nlohmann_json::nlohmann_json)
+target_link_libraries(prism_test_support PUBLIC GTest::gtest nlohmann_json::nlohmann_json PRIVATE util)  # util: forkpty
 add_dependencies(prism_test_support prism)
 
 # The golden image rule, for the render tests and for scripts.
@@ -29,6 +29,7 @@ add_executable(prism_unit_tests
   unit/material_resolution_test.cpp
   unit/cli_test.cpp
   unit/cli_preamble_test.cpp
+  unit/diagnostics_output_test.cpp
   unit/content_hash_test.cpp
   unit/compile_test.cpp
   unit/compile_steps_test.cpp

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "prism/io/atomic_file.h"
 #include "prism/io/read_file.h"
 #include "prism/manifest/content_hash.h"
@@ -17,7 +19,32 @@ namespace fs = std::filesystem;
 namespace prism {
 namespace {
 
-const std::string kMagic = "PRISM-CACHE 1\n";
+// Version 2 added the warnings; an entry of another version is a miss.
+const std::string kMagic = "PRISM-CACHE 2\n";
+const std::string kMagicPrefix = "PRISM-CACHE ";
+
+nlohmann::json warningsJson(const std::vector<Diagnostic>& warnings) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const Diagnostic& d : warnings)
+    list.push_back({d.severity == Severity::Note ? "note" : "warning", d.location.file, d.location.line,
+                    d.location.column, d.message});
+  return list;
+}
+
+std::optional<std::vector<Diagnostic>> parseWarnings(std::string_view text) {
+  const nlohmann::json list = nlohmann::json::parse(text, nullptr, false);
+  if (!list.is_array()) return std::nullopt;
+  std::vector<Diagnostic> warnings;
+  for (const nlohmann::json& item : list) {
+    if (!item.is_array() || item.size() != 5 || !item[0].is_string() || !item[1].is_string() ||
+        !item[2].is_number_integer() || !item[3].is_number_integer() || !item[4].is_string())
+      return std::nullopt;
+    warnings.push_back({item[0] == "note" ? Severity::Note : Severity::Warning,
+                        {item[1].get<std::string>(), item[2].get<int>(), item[3].get<int>()},
+                        item[4].get<std::string>()});
+  }
+  return warnings;
+}
 // Far above any stage program and its reflection.
 constexpr std::uintmax_t kMaxEntryBytes = std::uintmax_t{256} << 20;
 
@@ -52,6 +79,8 @@ std::optional<CompileCache::Entry> CompileCache::load(const std::string& key) {
     ++corrupt_;
     return std::nullopt;
   };
+  if (file.compare(0, kMagicPrefix.size(), kMagicPrefix) == 0 && file.compare(0, kMagic.size(), kMagic) != 0)
+    return std::nullopt;  // another version's entry: compiled again and replaced
   if (file.size() < headerSize + 8 || file.compare(0, kMagic.size(), kMagic) != 0) return corrupt();
   const std::string_view payload(file.data() + headerSize, file.size() - headerSize);
   if (file.compare(kMagic.size(), 64, sha256Hex(payload)) != 0) return corrupt();
@@ -61,10 +90,19 @@ std::optional<CompileCache::Entry> CompileCache::load(const std::string& key) {
   Entry entry;
   entry.spirv.resize(spirvBytes / 4);
   std::memcpy(entry.spirv.data(), payload.data() + 8, spirvBytes);
+  // Then the reflection's size, the reflection, and the warnings.
+  std::string_view rest = payload.substr(8 + spirvBytes);
+  uint64_t reflectionBytes = 0;
+  if (rest.size() < 8) return corrupt();
+  std::memcpy(&reflectionBytes, rest.data(), 8);
+  if (reflectionBytes > rest.size() - 8) return corrupt();
   DiagnosticList unread;  // a corrupt entry is counted and compiled again, not reported
-  auto reflection = manifest::parseReflection(payload.substr(8 + spirvBytes), pathOf(key), unread);
+  auto reflection = manifest::parseReflection(rest.substr(8, reflectionBytes), pathOf(key), unread);
   if (!reflection) return corrupt();
   entry.reflection = std::move(*reflection);
+  auto warnings = parseWarnings(rest.substr(8 + reflectionBytes));
+  if (!warnings) return corrupt();
+  entry.warnings = std::move(*warnings);
   return entry;
 }
 
@@ -73,7 +111,11 @@ void CompileCache::store(const std::string& key, const Entry& entry) {
   const uint64_t spirvBytes = entry.spirv.size() * 4;
   std::memcpy(payload.data(), &spirvBytes, 8);
   payload.append(reinterpret_cast<const char*>(entry.spirv.data()), spirvBytes);
-  payload += manifest::reflectionJson(entry.reflection).dump();
+  const std::string reflection = manifest::reflectionJson(entry.reflection).dump();
+  const uint64_t reflectionBytes = reflection.size();
+  payload.append(reinterpret_cast<const char*>(&reflectionBytes), 8);
+  payload += reflection;
+  payload += warningsJson(entry.warnings).dump();
   const std::string path = pathOf(key);
   std::error_code ignored;
   fs::create_directories(fs::path(path).parent_path(), ignored);

@@ -2,10 +2,12 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <pty.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -29,6 +31,45 @@ void writeFile(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
 
+namespace {
+
+[[noreturn]] void execPrism(const std::vector<std::string>& args) {
+  if (chdir(PRISM_SOURCE_DIR) != 0) _exit(127);
+  std::vector<char*> argv;
+  std::string exe = PRISM_EXECUTABLE;
+  argv.push_back(exe.data());
+  std::vector<std::string> copies = args;
+  for (std::string& a : copies) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  execv(exe.c_str(), argv.data());
+  _exit(127);
+}
+
+int exitCodeOf(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+}  // namespace
+
+CommandResult runPrismOnTerminal(const std::vector<std::string>& args, const std::vector<std::string>& environment) {
+  int terminal = -1;
+  const pid_t pid = forkpty(&terminal, nullptr, nullptr, nullptr);
+  if (pid < 0) return {};
+  if (pid == 0) {
+    for (const std::string& entry : environment) putenv(strdup(entry.c_str()));
+    execPrism(args);
+  }
+  CommandResult result;
+  char buffer[65536];
+  // The terminal reports EIO once the child has closed its side.
+  for (ssize_t n; (n = read(terminal, buffer, sizeof buffer)) > 0;) result.out.append(buffer, static_cast<size_t>(n));
+  close(terminal);
+  result.exitCode = exitCodeOf(pid);
+  return result;
+}
+
 CommandResult runPrism(const std::vector<std::string>& args) {
   int outPipe[2], errPipe[2];
   if (pipe(outPipe) != 0 || pipe(errPipe) != 0) return {};
@@ -38,15 +79,7 @@ CommandResult runPrism(const std::vector<std::string>& args) {
     dup2(errPipe[1], 2);
     close(outPipe[0]);
     close(errPipe[0]);
-    if (chdir(PRISM_SOURCE_DIR) != 0) _exit(127);
-    std::vector<char*> argv;
-    std::string exe = PRISM_EXECUTABLE;
-    argv.push_back(exe.data());
-    std::vector<std::string> copies = args;
-    for (std::string& a : copies) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(exe.c_str(), argv.data());
-    _exit(127);
+    execPrism(args);
   }
   close(outPipe[1]);
   close(errPipe[1]);
@@ -70,9 +103,7 @@ CommandResult runPrism(const std::vector<std::string>& args) {
       }
     }
   }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  result.exitCode = exitCodeOf(pid);
   return result;
 }
 

@@ -15,6 +15,11 @@ struct CommandResult {
 // Runs `prism ARGS...` in the source tree, so paths in its output are relative.
 CommandResult runPrism(const std::vector<std::string>& args);
 
+// Runs `prism ARGS...` as runPrism does, but on a pseudo-terminal: stdout and
+// stderr both go to it and come back together in `out`. `environment` holds
+// NAME=VALUE entries added to the child's environment.
+CommandResult runPrismOnTerminal(const std::vector<std::string>& args, const std::vector<std::string>& environment = {});
+
 std::string readFileOrEmpty(const std::string& path);
 void writeFile(const std::string& path, const std::string& text);
 

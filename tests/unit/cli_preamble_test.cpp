@@ -42,7 +42,7 @@ void expectUsageError(const std::vector<std::string>& args, const std::string& m
 TEST(CliPreamble, AnUnknownOptionIsTheSameUsageErrorEverywhere) {
   for (const cli::Subcommand& command : cli::subcommands()) {
     expectUsageError({command.name, "--bogus"}, "unknown option '--bogus'");
-    expectUsageError({command.name, "-q"}, "unknown option '-q'");
+    expectUsageError({command.name, "-Q"}, "unknown option '-Q'");
   }
 }
 

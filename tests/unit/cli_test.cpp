@@ -112,7 +112,9 @@ TEST(Cli, UserShortcutTables) {
   EXPECT_NE(r.out.find("DIRECTIONAL POINT\n2 keyword variants.\n"), std::string::npos);
   r = runPrism({"variants", "--shortcuts", dir + "/bad.table", kTutorial});
   EXPECT_EQ(r.exitCode, 1);
-  EXPECT_EQ(r.err, dir + "/bad.table:1:1: error: expected 'name: keyword sets' in shortcut table\n");
+  EXPECT_EQ(r.err, dir + "/bad.table:1:1: error: expected 'name: keyword sets' in shortcut table\n"
+                   "   1 | oops\n"
+                   "     | ^~~~\n");
   std::filesystem::remove_all(dir);
 }
 

@@ -221,9 +221,8 @@ TEST(Compile, FailuresAreReportedWhereTheyAre) {
   const FailingCase cases[] = {
       {"error-in-include.shader",
        {f + "sub/broken.cginc:3:10: error: 'undefinedColor': unknown variable",
-        f + "error-in-include.shader:5:4: note: in the vertex stage of pass #0 (LightMode ForwardBase), variant BROKEN",
-        f + "sub/broken.cginc:3:3: error: 'return': type does not match, or is not convertible to, the function's "
-            "return type"}},
+        // The 'return' type mismatch glslang adds on the same line is its cascade, not shown.
+        f + "error-in-include.shader:5:4: note: in the vertex stage of pass #0 (LightMode ForwardBase), variant BROKEN"}},
       {"missing-include.shader",
        {f + "missing-include.shader:7:4: error: cannot find include 'does-not-exist.cginc' (searched " + f.substr(0, f.size() - 1) +
             ", " + f + "extra, shaderlib)",

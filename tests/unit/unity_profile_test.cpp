@@ -198,7 +198,9 @@ TEST(CliProfiles, AProfileFileAddsAVersionAndABrokenOneIsAnInputError) {
   const auto b = runPrism({"compile", "--unity-profile", bad, kDefines, "-o", dir.str() + "/out"});
   EXPECT_EQ(b.exitCode, 1);
   EXPECT_EQ(b.err, bad + ":2:9: error: invalid macro name '9LIVES': a macro name is a letter or '_' followed by "
-                         "letters, digits and '_'\n");
+                         "letters, digits and '_'\n"
+                         "   2 | define: 9LIVES\n"
+                         "     |         ^~~~~~\n");
 }
 
 // A different -D compiles a different program and never hits the cache entry of another.

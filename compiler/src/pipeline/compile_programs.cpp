@@ -55,10 +55,13 @@ CompiledPrograms compilePrograms(const CompileProgramsInputs& inputs, const Comp
     const Clock::time_point start = Clock::now();
     if (cache) program.result = cache->load(unique[u].key);
     program.cacheHit = program.result.has_value();
-    if (!program.result) {
+    if (program.result) {
+      for (const Diagnostic& d : program.result->warnings) problems[u].add(d);
+    } else {
       program.result = compileProgram(*inputs.preprocessed[unique[u].firstJob], job.stage,
                                       inputs.shader.programs[job.pass]->entryPoint(job.stage),
                                       pass.pass->program->location, options, files, problems[u]);
+      if (program.result) program.result->warnings = problems[u].items();
       if (program.result && cache) cache->store(unique[u].key, *program.result);
     }
     program.seconds = std::chrono::duration<double>(Clock::now() - start).count();

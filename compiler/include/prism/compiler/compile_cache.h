@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "prism/compiler/reflection.h"
+#include "prism/diagnostics/diagnostic.h"
 
 namespace prism {
 
@@ -20,6 +21,9 @@ class CompileCache {
   struct Entry {
     std::vector<uint32_t> spirv;
     StageReflection reflection;
+    // The warnings (and their notes) compiling it gave: shown again on a hit,
+    // or a warning would be seen once and then never again.
+    std::vector<Diagnostic> warnings;
   };
 
   explicit CompileCache(std::string directory) : directory_(std::move(directory)) {}

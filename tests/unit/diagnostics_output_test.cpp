@@ -1,0 +1,144 @@
+// prism's diagnostics as people read them (cli/diagnostics_output): the
+// source line and a caret under the column, one note naming stage, pass and
+// variant, colour only where asked or on a terminal, glslc's -Werror, -w, -q
+// and -v, and compile's one progress line on a terminal.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "run_command.h"
+
+using prism::test::runPrism;
+using prism::test::runPrismOnTerminal;
+
+namespace {
+
+const std::string kFixtures = "tests/fixtures/compile/";
+
+std::string outputDir() {
+  return (std::filesystem::temp_directory_path() / ("prism-diagnostics-" + std::to_string(getpid()))).string();
+}
+
+TEST(DiagnosticsOutput, AnErrorInFragIsInTheFragmentStageWithItsSourceLineAndCaret) {
+  const auto r = runPrism({"compile", "--no-cache", kFixtures + "error-in-fragment.shader", "-o", outputDir()});
+  EXPECT_EQ(r.exitCode, 1);
+  // glslang's cascade on the same statement ("cannot convert from ' temp void'") is not shown.
+  EXPECT_EQ(r.err,
+            kFixtures + "error-in-fragment.shader:9:21: error: 'undefinedAlbedo': unknown variable\n"
+            "   9 | \t\t\t\tfloat3 albedo = undefinedAlbedo;\n"
+            "     | \t\t\t\t                ^~~~~~~~~~~~~~~\n" +
+            kFixtures + "error-in-fragment.shader:4:4: note: in the fragment stage of pass #0, variant <no keywords defined>\n"
+            "   4 | \t\t\tCGPROGRAM\n"
+            "     | \t\t\t^~~~~~~~~\n");
+}
+
+TEST(DiagnosticsOutput, AMissingIncludeInAGuardedFileIsTheFirstAndOnlyError) {
+  const auto r = runPrism({"compile", "--no-cache", kFixtures + "guarded-missing-include.shader", "-o", outputDir()});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(r.err.find("missing #endif"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.rfind(kFixtures + "sub/guarded.cginc:3:1: error: cannot find include 'not-there.cginc' (searched ", 0), 0u)
+      << r.err;
+  EXPECT_NE(r.err.find("\n   3 | #include \"not-there.cginc\"\n     | ^~~~~~~~\n"), std::string::npos) << r.err;
+}
+
+TEST(DiagnosticsOutput, HlslWarningsAreShownAndFollowWAndWerror) {
+  const std::string shader = kFixtures + "hlsl-warning.shader";
+  const std::string warning = kFixtures + "hlsl-warning.shader:10:6: warning: 'unknownattr': unrecognized attribute\n"
+                              "  10 | \t\t\t\t[unknownattr] for (int i = 0; i < 4; ++i) s += i;\n"
+                              "     | \t\t\t\t ^~~~~~~~~~~\n";
+  auto r = runPrism({"compile", "--no-cache", shader, "-o", outputDir()});
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_EQ(r.err, warning);
+  r = runPrism({"compile", "--no-cache", "-w", shader, "-o", outputDir()});
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_EQ(r.err, "");
+  r = runPrism({"compile", "--no-cache", "-Werror", shader, "-o", outputDir()});
+  EXPECT_EQ(r.exitCode, 1);
+  std::string asError = warning;
+  asError.replace(asError.find("warning:"), 8, "error:");
+  EXPECT_EQ(r.err, asError);
+  EXPECT_EQ(r.out, "");
+  std::filesystem::remove_all(outputDir());
+}
+
+TEST(DiagnosticsOutput, WarningsOfCachedProgramsAreShownAgain) {
+  const std::string cache = outputDir() + "-cache";
+  const std::string shader = kFixtures + "hlsl-warning.shader";
+  const auto first = runPrism({"compile", "--cache", cache, shader, "-o", outputDir() + "/a"});
+  const auto second = runPrism({"compile", "--cache", cache, shader, "-o", outputDir() + "/b"});
+  EXPECT_NE(second.out.find("from cache"), std::string::npos) << second.out;
+  EXPECT_EQ(second.err, first.err);
+  EXPECT_NE(second.err.find("warning: 'unknownattr'"), std::string::npos);
+  std::filesystem::remove_all(cache);
+  std::filesystem::remove_all(outputDir());
+}
+
+TEST(DiagnosticsOutput, QuietPrintsOnlyDiagnosticsAndVerboseTheDetails) {
+  const std::string tutorial = "examples/tutorial/My First Lighting Shader.shader";
+  auto r = runPrism({"compile", "--no-cache", "-q", tutorial, "-o", outputDir()});
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err, "");
+  r = runPrism({"compile", "--no-cache", "-v", tutorial, "-o", outputDir()});
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_NE(r.err.find(tutorial + ":41:4: note: pass #1 (LightMode ForwardAdd): its variants need 4 different "
+                                  "descriptor layouts\n"),
+            std::string::npos)
+      << r.err;
+  r = runPrism({"compile", "-q", "-v", tutorial, "-o", outputDir()});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.err.substr(0, r.err.find('\n')), "prism compile: -q and -v contradict");
+  std::filesystem::remove_all(outputDir());
+}
+
+TEST(DiagnosticsOutput, ColourWhenAskedOrOnATerminalUnlessNoColor) {
+  const std::vector<std::string> args = {"variants", "tests/golden/shaderlab/38-empty.shader"};
+  const std::string red = "\033[1;31merror: \033[0m";
+  auto with = [&](std::vector<std::string> more) {
+    std::vector<std::string> all = args;
+    all.insert(all.end(), more.begin(), more.end());
+    return all;
+  };
+  // Piped: none by default or with --color=never; --color=always gives clang's codes.
+  EXPECT_EQ(runPrism(args).err.find('\033'), std::string::npos);
+  EXPECT_EQ(runPrism(with({"--color=never"})).err.find('\033'), std::string::npos);
+  const auto always = runPrism(with({"--color=always"}));
+  EXPECT_EQ(always.err,
+            "\033[1mtests/golden/shaderlab/38-empty.shader:1:1: \033[0m" + red +
+                "\033[1mempty file: expected 'Shader \"name\" { ... }'\033[0m\n");
+  // On a terminal: colour, unless NO_COLOR is set (and not empty) or --color=never.
+  EXPECT_NE(runPrismOnTerminal(args).out.find(red), std::string::npos);
+  EXPECT_EQ(runPrismOnTerminal(args, {"NO_COLOR=1"}).out.find('\033'), std::string::npos);
+  EXPECT_NE(runPrismOnTerminal(args, {"NO_COLOR="}).out.find(red), std::string::npos);
+  EXPECT_EQ(runPrismOnTerminal(with({"--color=never"})).out.find('\033'), std::string::npos);
+  EXPECT_NE(runPrismOnTerminal(with({"--color=always"}), {"NO_COLOR=1"}).out.find(red), std::string::npos);
+  const auto bad = runPrism(with({"--color=sometimes"}));
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_EQ(bad.err.substr(0, bad.err.find('\n')), "prism variants: --color is auto, always or never, got 'sometimes'");
+}
+
+TEST(DiagnosticsOutput, CompileShowsOneProgressLineForTheWholeJobOnATerminal) {
+  const std::string a = "examples/tutorial/My First Lighting Shader.shader";
+  const std::string b = kFixtures + "fragment-only-keyword.shader";
+  const auto r = runPrismOnTerminal({"compile", "--no-cache", "-j2", a, b, "-o", outputDir()});
+  EXPECT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_NE(r.out.find("\rshader 1/2, programs 1/"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\rshader 2/2, programs "), std::string::npos) << r.out;
+  // Each line is erased before a result is printed, so no bar stays in the
+  // scrollback: the text left after the last erase is the last result line.
+  const size_t lastErase = r.out.rfind("\r\033[K");
+  ASSERT_NE(lastErase, std::string::npos);
+  EXPECT_EQ(r.out.find("shader ", lastErase), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("fragment-only-keyword.shader: ", lastErase), std::string::npos) << r.out;
+  // Piped, nothing of it.
+  const auto piped = runPrism({"compile", "--no-cache", "-j2", a, b, "-o", outputDir()});
+  EXPECT_EQ(piped.err, "");
+  // -q: no progress on a terminal either.
+  const auto quiet = runPrismOnTerminal({"compile", "--no-cache", "-q", a, "-o", outputDir()});
+  EXPECT_EQ(quiet.out, "");
+  std::filesystem::remove_all(outputDir());
+}
+
+}  // namespace
