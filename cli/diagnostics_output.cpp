@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <map>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include "prism/io/read_file.h"
@@ -37,12 +38,14 @@ class SourceLines {
     auto [it, inserted] = files_.try_emplace(file);
     if (inserted) {
       DiagnosticList ignored;  // a file that cannot be read shows no source line
-      if (std::optional<std::string> text = readSourceFile(file, ignored)) {
+      if (std::optional<std::string> bytes = readSourceFile(file, ignored)) {
+        // Columns count from after a byte-order mark, as editors show them.
+        const std::string_view text = withoutByteOrderMark(*bytes);
         size_t start = 0;
-        while (start <= text->size()) {
-          size_t end = text->find('\n', start);
-          if (end == std::string::npos) end = text->size();
-          std::string one = text->substr(start, end - start);
+        while (start <= text.size()) {
+          size_t end = text.find('\n', start);
+          if (end == std::string::npos) end = text.size();
+          std::string one(text.substr(start, end - start));
           if (!one.empty() && one.back() == '\r') one.pop_back();
           it->second.push_back(std::move(one));
           start = end + 1;

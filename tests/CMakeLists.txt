@@ -48,6 +48,7 @@ add_executable(prism_unit_tests
   unit/engine_uniforms_test.cpp
   unit/reference_test.cpp
   unit/validation_report_test.cpp
+  unit/unity_compat_test.cpp
 )
 target_link_libraries(prism_unit_tests PRIVATE prism_cli prism_runtime prism_reference prism_test_support GTest::gtest_main prism_warnings)
 gtest_discover_tests(prism_unit_tests DISCOVERY_TIMEOUT 60)
@@ -119,6 +120,12 @@ add_executable(prism_shaderlib_tests shaderlib/shaderlib_test.cpp)
 target_link_libraries(prism_shaderlib_tests PRIVATE prism_compiler prism_runtime prism_test_support GTest::gtest_main prism_warnings)
 gtest_discover_tests(prism_shaderlib_tests TEST_PREFIX "shaderlib." DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS shaderlib)
+
+# Unity's built-in shaders (../shared/unity or $PRISM_UNITY_SHADERS; skipped without them).
+add_executable(prism_corpus_tests corpus/builtin_shaders_test.cpp)
+target_link_libraries(prism_corpus_tests PRIVATE prism_test_support GTest::gtest_main prism_warnings)
+gtest_discover_tests(prism_corpus_tests TEST_PREFIX "corpus." DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS corpus TIMEOUT 900)
 
 # The module graph of docs/ARCHITECTURE.md, checked on every #include.
 add_test(NAME architecture.module_graph

@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "prism/compiler/pipeline/glslang_compat.h"
 #include "prism/compiler/program_pragmas.h"
 
 namespace prism {
@@ -162,8 +163,9 @@ void translateLog(const std::string& log, const std::string& fileName, SourceFil
       if (!linesWithErrors.emplace(file, parsedLine).second) continue;
     }
     const int lineNumber = static_cast<int>(std::min<long long>(parsedLine, std::numeric_limits<int>::max()));
-    const std::string token = m[4];
-    std::string message = m[5];
+    // Messages name a uniform, never the private copy glslang_compat.h gave it.
+    const std::string token = pipeline::uniformOfPrivateCopy(m[4]);
+    std::string message = pipeline::uniformOfPrivateCopy(m[5]);
     if (token == "#include" && includer) {
       const std::string marker = "header name: ";
       const size_t at = message.find(marker);
