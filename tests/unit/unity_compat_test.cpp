@@ -172,7 +172,7 @@ TEST(UnityCompat, AUniformAFunctionWritesStillReceivesTheMaterialsValue) {
 TEST(UnityCompat, AMistakeWithAWrittenUniformNamesTheUniform) {
   expectCompileErrors("uniform-write-error.shader",
                       {"uniform-write-error.shader:13:12: error: '_Boost': can't use function syntax on variable",
-                       "uniform-write-error.shader:6:4: note: in the vertex stage of pass #0, variant <no keywords "
+                       "uniform-write-error.shader:6:4: note: in the fragment stage of pass #0, variant <no keywords "
                        "defined>"});
 }
 
