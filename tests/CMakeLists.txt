@@ -1,7 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(prism_test_support STATIC support/run_command.cpp support/example_scenes.cpp support/json_mutations.cpp)
+add_library(prism_test_support STATIC support/run_command.cpp support/example_scenes.cpp support/json_mutations.cpp
+  support/unity_corpus.cpp)
 target_include_directories(prism_test_support PUBLIC support)
 target_compile_definitions(prism_test_support PUBLIC
   PRISM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -122,11 +123,12 @@ gtest_discover_tests(prism_shaderlib_tests TEST_PREFIX "shaderlib." DISCOVERY_TI
   PROPERTIES LABELS shaderlib)
 
 # Unity's built-in shaders (../shared/unity or $PRISM_UNITY_SHADERS; skipped without them).
-add_executable(prism_corpus_tests corpus/builtin_shaders_test.cpp)
-target_link_libraries(prism_corpus_tests PRIVATE prism_test_support GTest::gtest_main prism_warnings)
+add_executable(prism_corpus_tests corpus/builtin_shaders_test.cpp corpus/unity_includes_test.cpp)
+target_link_libraries(prism_corpus_tests PRIVATE prism_golden_image prism_test_support GTest::gtest_main prism_warnings)
 gtest_discover_tests(prism_corpus_tests TEST_PREFIX "corpus." DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS corpus TIMEOUT 900)
 
 # The module graph of docs/ARCHITECTURE.md, checked on every #include.
 add_test(NAME architecture.module_graph
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/architecture/module_graph_test.sh ${PROJECT_SOURCE_DIR})
+

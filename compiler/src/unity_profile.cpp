@@ -47,7 +47,7 @@ struct ProfileReader {
     while (i < line.size() && line[i] != ':' && !isSpace(line[i])) ++i;
     const std::string key(line.substr(keyStart, i - keyStart));
     if (i == line.size() || line[i] != ':') {
-      error(number, keyStart, "expected 'version:', 'define:', 'tier1:'..'tier3:' or 'cginclude:' in compiler profile");
+      error(number, keyStart, "expected 'version:', 'define:', 'tier1:'..'tier3:', 'cginclude:' or 'clip-depth:' in compiler profile");
       return;
     }
     ++i;  // ':'
@@ -76,11 +76,18 @@ struct ProfileReader {
         profile.cgIncludes.emplace_back(rest);
       return;
     }
+    if (key == "clip-depth") {
+      if (rest == "standard" || rest == "reversed")
+        profile.reversedClipDepth = rest == "reversed";
+      else
+        error(number, restStart, "expected 'standard' or 'reversed' after 'clip-depth:'");
+      return;
+    }
     int tier = 0;
     if (key.size() == 5 && key.compare(0, 4, "tier") == 0 && key[4] >= '1' && key[4] <= '3') {
       tier = key[4] - '0';
     } else if (key != "define") {
-      error(number, keyStart, "unknown line '" + key + ":' in compiler profile (expected version, define, tier1..tier3 or cginclude)");
+      error(number, keyStart, "unknown line '" + key + ":' in compiler profile (expected version, define, tier1..tier3, cginclude or clip-depth)");
       return;
     }
     size_t nameEnd = 0;
@@ -221,6 +228,7 @@ std::string profileHash(const UnityProfile& profile, int tier) {
   Sha256 h;
   h.field("unity profile").field(profile.version);
   for (const std::string& file : profile.cgIncludes) h.field("cginclude " + file);
+  if (profile.reversedClipDepth) h.field("clip-depth reversed");
   for (const auto& [name, value] : profile.macrosFor(tier)) h.field(name).field(value);
   return h.finishHex();
 }

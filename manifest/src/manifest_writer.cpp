@@ -207,6 +207,7 @@ ordered_json manifestJson(const Manifest& manifest) {
   j["options"]["unity"] = {{"version", manifest.options.unityVersion},
                            {"tier", manifest.options.tier},
                            {"profile", manifest.options.unityProfile}};
+  if (manifest.options.reversedClipDepth) j["options"]["unity"]["clipDepth"] = "reversed";
   if (!manifest.options.defines.empty()) j["options"]["defines"] = manifest.options.defines;
   ordered_json properties = ordered_json::array();
   for (const ShaderProperty& p : manifest.properties) properties.push_back(propertyJson(p));

@@ -1,5 +1,7 @@
 #include "pipeline_cache.h"
 
+#include <utility>
+
 #include "pipeline_key.h"
 #include "state_translation.h"
 #include "vertex_layout.h"
@@ -26,13 +28,14 @@ PipelineCache::PipelineCache(vk::Context& context) : context_(context) {
 }
 
 ProgramPipelines& PipelineCache::program(const LoadedShader& shader, const manifest::Variant& variant) {
-  const std::string key = variant.vertexBlob + variant.fragmentBlob;
+  const std::string key = (shader.reversedClipDepth ? "reversed:" : "") + variant.vertexBlob + variant.fragmentBlob;
   if (auto it = programs_.find(key); it != programs_.end()) return it->second;
   ProgramPipelines& p = programs_[key];
   const VkDevice device = context_.device();
   const LoadedBlob& vertex = shader.blobs.at(variant.vertexBlob);
   const LoadedBlob& fragment = shader.blobs.at(variant.fragmentBlob);
   p.reflection = {&vertex.reflection, &fragment.reflection};
+  p.reversedClipDepth = shader.reversedClipDepth;
   p.vertex = createModule(device, vertex.spirv);
   p.fragment = createModule(device, fragment.spirv);
   p.sets[0] = createSetLayout(device, vertex.reflection, VK_SHADER_STAGE_VERTEX_BIT);
@@ -49,7 +52,10 @@ ProgramPipelines& PipelineCache::program(const LoadedShader& shader, const manif
 
 VkPipeline PipelineCache::pipeline(ProgramPipelines& program, const PipelineState& s, bool mirrored,
                                    const vk::RenderTarget& target) {
-  const VkViewport viewport = target.viewport();
+  VkViewport viewport = target.viewport();
+  // A reversed projection puts the near plane at depth 1; swapping the range
+  // (valid in core Vulkan) stores it at 0 like every other draw's.
+  if (program.reversedClipDepth) std::swap(viewport.minDepth, viewport.maxDepth);
   const VkRect2D scissor = target.scissor();
   const PipelineKey key(s, mirrored, {static_cast<int>(target.format()), scissor.extent.width, scissor.extent.height});
   if (auto it = program.pipelines.find(key); it != program.pipelines.end()) return it->second.handle();

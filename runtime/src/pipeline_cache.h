@@ -23,6 +23,7 @@ struct ProgramPipelines {
   std::array<vk::DescriptorSetLayout, kStageSets> sets;
   vk::PipelineLayout layout;
   std::array<const StageReflection*, kStageSets> reflection{};
+  bool reversedClipDepth = false;  // the viewport maps clip z 1..0 to depth 0..1
   std::unordered_map<PipelineKey, vk::Pipeline, PipelineKey::Hash> pipelines;
 
   std::array<VkDescriptorSetLayout, kStageSets> setLayouts() const { return {sets[0].handle(), sets[1].handle()}; }

@@ -14,6 +14,7 @@ manifest::Manifest assembleManifest(const ManifestInputs& inputs) {
   out.options.unityVersion = profile.version;
   out.options.tier = options.tier;
   out.options.unityProfile = profileHash(profile, options.tier);
+  out.options.reversedClipDepth = profile.reversedClipDepth;
   for (const MacroEdit& edit : options.macroEdits) out.options.defines.push_back(edit.text());
   for (size_t p = 0; p < inputs.passes.size(); ++p) {
     const PassVariants& pass = inputs.passes[p];

@@ -37,6 +37,9 @@ struct LoadedShader {
   std::string source;      // the .shader file
   scene::ColorSpace colorSpace = scene::ColorSpace::Gamma;  // what the variants were compiled for
   bool halfPrecision = false;  // compiled with 16-bit half: needs shaderFloat16
+  // Its includes expect the near plane at clip z = w (manifest::Options):
+  // drawn with a reversed projection and a flipped viewport depth range.
+  bool reversedClipDepth = false;
   std::vector<manifest::ShaderProperty> properties;
   // Render state with property references resolved per material; keyword
   // spaces with variants in manifest order, for selectVariant.
