@@ -17,6 +17,11 @@ CommandResult runPrism(const std::vector<std::string>& args);
 // The same with stderr on a pseudo-terminal (isatty is true there), for progress lines.
 CommandResult runPrismWithTerminalStderr(const std::vector<std::string>& args);
 
+// Runs `prism ARGS...` as runPrism does, but on a pseudo-terminal: stdout and
+// stderr both go to it and come back together in `out`. `environment` holds
+// NAME=VALUE entries added to the child's environment.
+CommandResult runPrismOnTerminal(const std::vector<std::string>& args, const std::vector<std::string>& environment = {});
+
 std::string readFileOrEmpty(const std::string& path);
 void writeFile(const std::string& path, const std::string& text);
 

@@ -80,10 +80,9 @@ TEST(UnityCompat, AByteOrderMarkMayStartTheShaderAndItsIncludes) {
 TEST(UnityCompat, ColumnsOnTheFirstLineCountFromAfterTheByteOrderMark) {
   expectCompileErrors("byte-order-mark-error.shader",
                       {"byte-order-mark-error.cginc:1:29: error: 'undefinedBomColor': unknown variable",
+                       // glslang's 'return' type mismatch on the same line is a cascade, not shown
                        "byte-order-mark-error.shader:4:4: note: in the vertex stage of pass #0, variant <no keywords "
-                       "defined>",
-                       "byte-order-mark-error.cginc:1:22: error: 'return': type does not match, or is not convertible "
-                       "to, the function's return type"});
+                       "defined>"});
 }
 
 // ---- 1-component vectors ------------------------------------------------------
@@ -196,7 +195,7 @@ TEST(UnityCompat, AUniformAFunctionWritesStillReceivesTheMaterialsValue) {
 TEST(UnityCompat, AMistakeWithAWrittenUniformNamesTheUniform) {
   expectCompileErrors("uniform-write-error.shader",
                       {"uniform-write-error.shader:13:12: error: '_Boost': can't use function syntax on variable",
-                       "uniform-write-error.shader:6:4: note: in the vertex stage of pass #0, variant <no keywords "
+                       "uniform-write-error.shader:6:4: note: in the fragment stage of pass #0, variant <no keywords "
                        "defined>"});
 }
 

@@ -1,5 +1,6 @@
 #include "prism/compiler/pipeline/compile_programs.h"
 
+#include <algorithm>
 #include <chrono>
 #include <mutex>
 
@@ -54,10 +55,13 @@ CompiledPrograms compilePrograms(const CompileProgramsInputs& inputs, const Comp
     const Clock::time_point start = Clock::now();
     if (cache) program.result = cache->load(unique[u].key);
     program.cacheHit = program.result.has_value();
-    if (!program.result) {
+    if (program.result) {
+      for (const Diagnostic& d : program.result->warnings) problems[u].add(d);
+    } else {
       program.result = compileProgram(*inputs.preprocessed[unique[u].firstJob], job.stage,
                                       inputs.shader.programs[job.pass]->entryPoint(job.stage),
                                       pass.pass->program->location, options, files, problems[u]);
+      if (program.result) program.result->warnings = problems[u].items();
       if (program.result && cache) cache->store(unique[u].key, *program.result);
     }
     program.seconds = std::chrono::duration<double>(Clock::now() - start).count();
@@ -73,7 +77,16 @@ CompiledPrograms compilePrograms(const CompileProgramsInputs& inputs, const Comp
     const PassVariants& pass = inputs.shader.passes[job.pass];
     std::string variantText = variants::describeVariant(pass.variants.variants[job.variant], pass.variants.space);
     if (unique[u].jobCount > 1) variantText += " (and " + std::to_string(unique[u].jobCount - 1) + " more)";
-    reported.append(problems[u], diagnostics, stageNote(pass, job.stage, variantText));
+    ShaderStage stage = job.stage;
+    const auto firstError = std::find_if(problems[u].begin(), problems[u].end(),
+                                         [](const Diagnostic& d) { return d.severity == Severity::Error; });
+    if (firstError != problems[u].end() && inputs.preprocessed[unique[u].firstJob]) {
+      const PassProgram& program = *inputs.shader.programs[job.pass];
+      stage = stageHolding(*inputs.preprocessed[unique[u].firstJob], program.vertexEntry, program.fragmentEntry,
+                           firstError->location)
+                  .value_or(job.stage);
+    }
+    reported.append(problems[u], diagnostics, stageNote(pass, stage, variantText));
   }
   out.corruptCacheEntries = cache ? cache->corruptEntriesFound() : 0;
   return out;
