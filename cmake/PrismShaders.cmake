@@ -7,6 +7,8 @@
 #     [COLLECTION file]                    prism compile --collection: only the variants it lists
 #     [OPTIMIZE none|size|performance]     prism compile --optimize (default performance)
 #     [COLOR_SPACE gamma|linear]           prism compile --color-space (default gamma)
+#     [HALF]                               prism compile --half: half and fixed as 16-bit floats
+#     [EMIT lang...]                       prism compile --emit: glsl, glsl-gl, msl, hlsl beside each blob
 #     [UNITY_VERSION version]              prism compile --unity-version (default 5.4)
 #     [TIER 1|2|3]                         prism compile --tier (default 3)
 #     [DEFINES NAME[=VALUE]...]            prism compile -D, after the Unity profile's macros
@@ -21,6 +23,11 @@
 # letters, digits and _ replaced by _), whose function <name>_shaders()
 # returns them as prism::runtime::EmbeddedShaders; <target> then links
 # Prism::runtime.
+#
+# Manifests record their source paths relative to the top source folder
+# (prism compile --path-prefix-map), so the same sources give the same bytes
+# wherever they are checked out; the embed header is rewritten only when its
+# text changes, so C++ that includes it is not recompiled for a shader edit.
 #
 # Works with an installed Prism (find_package(Prism)) and inside Prism's own
 # build, where Prism::prism is the prism built there. PRISM_SHADER_TOOL, when
@@ -51,9 +58,21 @@ function(_prism_shaders_driver_name target out)
   set(${out} ${name} PARENT_SCOPE)
 endfunction()
 
+# Ninja restats outputs: a rerun that leaves its output alone (a stamp that
+# says "up to date", a header with the same text) runs nothing after it. Other
+# generators compare times only, so there the output is touched to show the
+# rule has run: `out` is that COMMAND, or nothing under Ninja.
+function(_prism_shaders_mark_command file out)
+  if(CMAKE_GENERATOR MATCHES "Ninja")
+    set(${out} "" PARENT_SCOPE)
+  else()
+    set(${out} COMMAND "${CMAKE_COMMAND}" -E touch_nocreate "${file}" PARENT_SCOPE)
+  endif()
+endfunction()
+
 function(prism_add_shaders target)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "EMBED" "COLLECTION;OPTIMIZE;COLOR_SPACE;UNITY_VERSION;TIER;OUTPUT_DIR"
-                        "SHADERS;INCLUDE_DIRS;DEFINES")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "EMBED;HALF" "COLLECTION;OPTIMIZE;COLOR_SPACE;UNITY_VERSION;TIER;OUTPUT_DIR"
+                        "SHADERS;INCLUDE_DIRS;DEFINES;EMIT")
   if(NOT TARGET ${target})
     _prism_shaders_fail(${target} "'${target}' is not a target: create it first (add_executable, add_library or add_custom_target)")
   endif()
@@ -82,6 +101,20 @@ function(prism_add_shaders target)
   foreach(define IN LISTS arg_DEFINES)
     if(NOT define MATCHES "^[A-Za-z_][A-Za-z0-9_]*(=.*)?$")
       _prism_shaders_fail(${target} "DEFINES takes NAME or NAME=VALUE with NAME a macro name, got '${define}'")
+    endif()
+  endforeach()
+  foreach(language IN LISTS arg_EMIT)
+    if(NOT language MATCHES "^(glsl|glsl-vk|glsl-gl|msl|hlsl)$")
+      _prism_shaders_fail(${target} "EMIT takes glsl, glsl-gl, msl and hlsl, got '${language}'")
+    endif()
+  endforeach()
+  # A missing shader is found now, not as a build rule with no way to make it.
+  foreach(shader IN LISTS arg_SHADERS)
+    get_filename_component(path "${shader}" ABSOLUTE)
+    if(NOT EXISTS "${path}")
+      _prism_shaders_fail(${target} "no shader file ${path}")
+    elseif(IS_DIRECTORY "${path}")
+      _prism_shaders_fail(${target} "${path} is a directory, not a shader file")
     endif()
   endforeach()
   if(DEFINED PRISM_SHADER_TOOL)
@@ -113,9 +146,16 @@ function(prism_add_shaders target)
     set(cache "${CMAKE_BINARY_DIR}/prism-cache")
   endif()
 
-  set(options --optimize ${arg_OPTIMIZE} --cache "${cache}")
+  set(options --optimize ${arg_OPTIMIZE} --cache "${cache}" --path-prefix-map "${CMAKE_SOURCE_DIR}/=")
   if(arg_COLOR_SPACE STREQUAL "linear")
     list(APPEND options --color-space linear)
+  endif()
+  if(arg_HALF)
+    list(APPEND options --half)
+  endif()
+  if(arg_EMIT)
+    string(REPLACE ";" "," languages "${arg_EMIT}")
+    list(APPEND options --emit ${languages})
   endif()
   foreach(dir IN LISTS arg_INCLUDE_DIRS)
     get_filename_component(dir "${dir}" ABSOLUTE)
@@ -136,14 +176,6 @@ function(prism_add_shaders target)
     get_filename_component(collection "${arg_COLLECTION}" ABSOLUTE)
     list(APPEND options --collection "${collection}")
   endif()
-  # Ninja restats outputs: a rerun whose stamp says "up to date" leaves the
-  # manifest alone, and nothing after it reruns. Other generators compare
-  # times only, so there the manifest is touched to show the rule has run.
-  set(mark_done "")
-  if(NOT CMAKE_GENERATOR MATCHES "Ninja")
-    set(mark_done COMMAND "${CMAKE_COMMAND}" -E touch_nocreate)
-  endif()
-
   set(manifests "")
   foreach(shader IN LISTS arg_SHADERS)
     get_filename_component(shader "${shader}" ABSOLUTE)
@@ -153,10 +185,7 @@ function(prism_add_shaders target)
       _prism_shaders_fail(${target} "two shaders named '${stem}' would both write ${manifest}: compile one of them in another call with its own OUTPUT_DIR")
     endif()
     list(APPEND manifests "${manifest}")
-    set(mark "")
-    if(mark_done)
-      set(mark ${mark_done} "${manifest}")
-    endif()
+    _prism_shaders_mark_command("${manifest}" mark)
     add_custom_command(
       OUTPUT "${manifest}"
       COMMAND ${tool} compile "${shader}" -o "${out}" ${options} --depfile "${manifest}.d"
@@ -178,11 +207,23 @@ function(prism_add_shaders target)
     set(source "${out}/embed/${function}.cpp")
     set(header "${out}/embed/${function}.h")
     add_custom_command(
-      OUTPUT "${source}" "${header}"
+      OUTPUT "${source}"
       COMMAND "${CMAKE_COMMAND}" -E make_directory "${out}/embed"
-      COMMAND ${tool} embed ${manifests} -o "${source}" --header "${header}" --function ${function}
+      COMMAND ${tool} embed ${manifests} -o "${source}" --function ${function}
       DEPENDS ${manifests} ${tool}
       COMMENT "Embedding shaders in ${target}"
+      VERBATIM)
+    # The header declares the function only: its own rule, not depending on
+    # the manifests, so a shader edit leaves it (and the C++ including it)
+    # alone. The manifests exist by then: <target> depends on their driver.
+    _prism_shaders_mark_command("${header}" mark)
+    add_custom_command(
+      OUTPUT "${header}"
+      COMMAND "${CMAKE_COMMAND}" -E make_directory "${out}/embed"
+      COMMAND ${tool} embed ${manifests} --header "${header}" --function ${function}
+      ${mark}
+      DEPENDS ${tool}
+      COMMENT "Writing the shader header of ${target}"
       VERBATIM)
     target_sources(${target} PRIVATE "${source}" "${header}")
     target_include_directories(${target} PRIVATE "${out}/embed")

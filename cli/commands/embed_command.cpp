@@ -11,7 +11,8 @@
 namespace prism::cli {
 namespace {
 
-const char* const kUsage = R"(usage: prism embed [options] MANIFEST... -o OUT.cpp --function NAME
+const char* const kUsage = R"(usage: prism embed [options] MANIFEST... -o OUT.cpp [--header OUT.h] --function NAME
+       prism embed [options] MANIFEST... --header OUT.h --function NAME
 
 Writes a C++ source holding each manifest written by prism compile and every
 blob it names as constant byte arrays, and a function NAME returning them as
@@ -20,8 +21,9 @@ result to prism::runtime::RendererOptions::shaders.embedded, or load one with
 loadEmbeddedShader (prism/runtime/shader_library.h).
 
 options:
-  -o, --output FILE            the C++ source to write (required)
-  --header FILE                also write a header declaring the function
+  -o, --output FILE            the C++ source to write (- for standard output)
+  --header FILE                write a header declaring the function (left alone when it
+                               already holds the same text); at least one of -o and --header
   --function NAME              the function's name, may be qualified: my::shaders (required)
   --diagnostics-format FORMAT  text (default) or json, for messages on stderr
   -h, --help                   show this help
@@ -33,8 +35,8 @@ const CommandSpec kCommand{
     "embed",
     kUsage,
     {{"header", true}, {"function", true}},
-    OutputOption::Required,
-    /*missingOutput=*/"no output file: give -o OUT.cpp",
+    OutputOption::Optional,
+    /*missingOutput=*/"",
     /*minPositional=*/1,
     /*maxPositional=*/kAnyCount,
     /*badPositionalCount=*/"no manifests given"};
@@ -46,7 +48,8 @@ int runEmbedCommand(const std::vector<std::string>& args) {
   if (commandLine.exitNow) return *commandLine.exitNow;
   const CommandArguments& command = commandLine.arguments;
   const ParsedArguments& parsed = command.parsed;
-  const std::string& output = *command.output;
+  const auto header = parsed.value("header");
+  if (!command.output && !header) return command.usageError("no output file: give -o OUT.cpp, --header OUT.h or both");
   const auto function = parsed.value("function");
   if (!function) return command.usageError("no function name: give --function NAME");
   if (!tools::isQualifiedCppName(*function))
@@ -58,9 +61,10 @@ int runEmbedCommand(const std::vector<std::string>& args) {
     if (auto shader = tools::readShaderToEmbed(manifest, diagnostics)) shaders.push_back(std::move(*shader));
   if (!diagnostics.hasErrors()) {
     const tools::EmbeddedSource generated = tools::generateEmbeddedSource(shaders, *function);
-    const auto header = parsed.value("header");
-    if (!header || writeFileAtomically(*header, generated.header, {*header, 0, 0}, diagnostics))
-      writeFileAtomically(output, generated.source, {output, 0, 0}, diagnostics);
+    // An unchanged header keeps its time, so the C++ that includes it is not recompiled.
+    if ((!header || writeFileAtomicallyIfChanged(*header, generated.header, {*header, 0, 0}, diagnostics)) &&
+        command.output)
+      writeOutput(*command.output, generated.source, diagnostics);
   }
   command.report(diagnostics);
   return diagnostics.hasErrors() ? kExitInputErrors : kExitSuccess;

@@ -45,6 +45,7 @@ std::string buildStampPath(const std::string& cacheDirectory, const std::string&
   if (options.halfPrecision) h.field("half");
   for (const std::string& field : macroKeyFields(options)) h.field(field);
   for (const std::string& language : options.emit) h.field("emit " + language);
+  for (const auto& [from, to] : options.pathPrefixMap) h.field("prefix map " + from).field(to);
   for (const std::string& dir : options.includes.includeDirs) h.field("-I " + dir);
   h.field(options.includes.shaderlibDir).field(std::to_string(options.expansion.maxVariants));
   if (options.keepOnly) h.field("keep only").field(collectionJson(*options.keepOnly).dump());

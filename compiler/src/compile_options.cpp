@@ -2,6 +2,12 @@
 
 namespace prism {
 
+std::string mapPathPrefix(const CompileOptions& options, const std::string& path) {
+  for (const auto& [from, to] : options.pathPrefixMap)
+    if (path.compare(0, from.size(), from) == 0) return to + path.substr(from.size());
+  return path;
+}
+
 const variants::ShortcutTable& shortcutTableOf(const CompileOptions& options) {
   return options.shortcuts ? *options.shortcuts : variants::ShortcutTable::builtin();
 }

@@ -20,3 +20,10 @@ prism_add_shaders(render-scene EMBED SHADERS shaders/Lambert.shader)
 set(manifests ${CMAKE_CURRENT_BINARY_DIR}/manifests)
 prism_add_shaders(render-scene SHADERS shaders/Unlit.shader OPTIMIZE size OUTPUT_DIR ${manifests})
 target_compile_definitions(render-scene PRIVATE CONSUMER_MANIFEST_DIR="${manifests}")
+
+# The same Unlit shader as a linear-colour-space build would compile it, with
+# a define of the project's and Vulkan and OpenGL GLSL beside each blob to
+# read: compiled as part of the build, not drawn.
+prism_add_shaders(render-scene SHADERS shaders/Unlit.shader
+  COLOR_SPACE linear DEFINES CONSUMER_TINT=2 EMIT glsl glsl-gl
+  OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/linear)

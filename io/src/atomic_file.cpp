@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <mutex>
 #include <set>
@@ -128,6 +129,16 @@ bool writeFileAtomically(const std::string& path, std::string_view content, cons
     return false;
   }
   return true;
+}
+
+bool writeFileAtomicallyIfChanged(const std::string& path, std::string_view content, const SourceLocation& at,
+                                  DiagnosticList& diagnostics) {
+  std::ifstream in(path, std::ios::binary);
+  if (in) {
+    std::string existing((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (!in.bad() && existing == content) return true;
+  }
+  return writeFileAtomically(path, content, at, diagnostics);
 }
 
 }  // namespace prism

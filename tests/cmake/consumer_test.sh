@@ -8,6 +8,11 @@
 #     compile and not Unlit's, and the build after that does no work again;
 #   - the program's render matches scene.json.expected.png (the render tests'
 #     rule), with the Vulkan validation layers on;
+#   - COLOR_SPACE linear, DEFINES and EMIT reach the manifest and its folder,
+#     whose source path is relative to the project;
+#   - editing Lambert.shader so that the embedded header stays the same
+#     re-embeds the shaders but does not recompile main.cpp, its includer;
+#   - both generators' builds, in different folders, write the same bytes;
 #   - the program, which links Prism::runtime only, holds no glslang,
 #     SPIRV-Tools or SPIRV-Cross symbol (no_compiler_symbols.sh);
 # and that bad prism_add_shaders arguments stop the configure with a message.
@@ -47,7 +52,7 @@ check_generator() {
   ! grep -qE '^(glslang|SPIRV-Tools|SPIRV-Tools-opt|spirv_cross_core)_DIR:' "$bin/CMakeCache.txt" ||
     fail "$generator: finding Prism for the runtime looked for glslang, SPIRV-Tools or SPIRV-Cross"
   "${build[@]}" >"$work/$name.build1.log" 2>&1 || { cat "$work/$name.build1.log"; fail "$generator: build failed"; }
-  [[ $(compiled_shaders <"$work/$name.build1.log") == "Lambert Unlit " ]] ||
+  [[ $(compiled_shaders <"$work/$name.build1.log") == "Lambert Unlit Unlit " ]] ||
     { cat "$work/$name.build1.log"; fail "$generator: the first build did not compile both shaders"; }
 
   step "$generator: a second build does no work"
@@ -94,6 +99,23 @@ check_generator() {
 
   step "$generator: the program carries no shader compiler"
   bash "$here/no_compiler_symbols.sh" "$bin/render-scene" || fail "$generator: render-scene links the shader compiler"
+
+  step "$generator: COLOR_SPACE linear, DEFINES and EMIT reach the compile; sources are project-relative"
+  local linear="$bin/linear/Unlit.manifest.json"
+  grep -q '"colorSpace": "linear"' "$linear" || fail "$generator: $linear is not linear"
+  tr -d ' \n' <"$linear" | grep -qF '"defines":["-DCONSUMER_TINT=2"]' || fail "$generator: $linear lacks the define"
+  grep -q '"source": "shaders/Unlit.shader"' "$linear" || fail "$generator: $linear records $(grep '"source"' "$linear")"
+  compgen -G "$bin/linear/blobs/*.frag.glsl" >/dev/null && compgen -G "$bin/linear/blobs/*.vert.gl.glsl" >/dev/null ||
+    fail "$generator: EMIT glsl glsl-gl wrote no sources named by stage in $bin/linear/blobs"
+
+  step "$generator: a shader edit that leaves the embedded header alone recompiles no C++ that includes it"
+  sed -i 's/_Color ("Color", Color) = (1, 1, 1, 1)/_Color ("Color", Color) = (1, 1, 1, 0.5)/' "$src/shaders/Lambert.shader"
+  grep -qF '(1, 1, 1, 0.5)' "$src/shaders/Lambert.shader" || fail "the edit of Lambert.shader did not apply"
+  "${build[@]}" >"$work/$name.build5.log" 2>&1 || { cat "$work/$name.build5.log"; fail "$generator: build failed"; }
+  ran <"$work/$name.build5.log" | grep -q '^Embedding shaders in render-scene' ||
+    { cat "$work/$name.build5.log"; fail "$generator: the edit did not re-embed the shaders"; }
+  ! ran <"$work/$name.build5.log" | grep -q 'main\.cpp\.o' ||
+    { cat "$work/$name.build5.log"; fail "$generator: the edit recompiled main.cpp"; }
 }
 
 # Configures a project whose only call is prism_add_shaders(game ARGS...) and
@@ -103,6 +125,7 @@ check_bad_arguments() {
   shift
   local src="$work/bad/src" bin="$work/bad/build"
   mkdir -p "$src"  # the build folder is kept: its cache spares the compiler checks
+  touch "$src/a.shader"  # a shader file that exists, for the checks after the missing-file one
   cat >"$src/CMakeLists.txt" <<CMAKE
 cmake_minimum_required(VERSION 3.20)
 project(BadArguments LANGUAGES CXX)
@@ -123,6 +146,8 @@ check_bad_arguments "prism_add_shaders(game): SHADERS is missing: name at least 
 check_bad_arguments "prism_add_shaders(game): unknown arguments: SHADER" SHADER a.shader
 check_bad_arguments "prism_add_shaders(game): TIER is 1, 2 or 3, got '4'" TIER 4 SHADERS a.shader
 check_bad_arguments "prism_add_shaders(game): DEFINES takes NAME or NAME=VALUE with NAME a macro name, got '1X=2'" DEFINES 1X=2 SHADERS a.shader
+check_bad_arguments "prism_add_shaders(game): EMIT takes glsl, glsl-gl, msl and hlsl, got 'wgsl'" EMIT wgsl SHADERS a.shader
+check_bad_arguments "prism_add_shaders(game): no shader file $work/bad/src/missing.shader" SHADERS missing.shader
 check_bad_arguments "prism_add_shaders(game): EMBED needs an executable or library to compile the shaders into, 'game' is UTILITY" EMBED SHADERS a.shader
 
 step "COMPONENTS compiler: a program compiles a shader with the installed shader library"
@@ -135,4 +160,10 @@ compiled=$(cd "$work" && "$work/compiler-consumer/compile-shader" "$consumer/sha
 
 check_generator Ninja ninja
 check_generator "Unix Makefiles" make
+
+step "the two builds, in different folders, wrote the same manifests"
+for manifest in prism/render-scene/Lambert.manifest.json prism/render-scene/embed/render_scene_shaders.cpp \
+  manifests/Unlit.manifest.json linear/Unlit.manifest.json; do
+  cmp "$work/ninja/build/$manifest" "$work/make/build/$manifest" || fail "$manifest differs between the two builds"
+done
 echo "consumer_test: all checks passed"

@@ -99,7 +99,7 @@ TEST(Embed, CommandWritesSourceAndHeaderOrExplainsUsage) {
 
   r = runPrism({"embed", out.str() + "/none.manifest.json", "-o", out.str() + "/t.cpp", "--function", "f"});
   EXPECT_EQ(r.exitCode, 1);
-  EXPECT_EQ(r.err, out.str() + "/none.manifest.json: error: cannot open file\n");
+  EXPECT_EQ(r.err, out.str() + "/none.manifest.json: error: cannot open file: No such file or directory\n");
 
   struct Case {
     std::vector<std::string> args;
@@ -107,7 +107,7 @@ TEST(Embed, CommandWritesSourceAndHeaderOrExplainsUsage) {
   };
   const Case cases[] = {
       {{"embed", "-o", "x.cpp", "--function", "f"}, "prism embed: no manifests given"},
-      {{"embed", manifest, "--function", "f"}, "prism embed: no output file: give -o OUT.cpp"},
+      {{"embed", manifest, "--function", "f"}, "prism embed: no output file: give -o OUT.cpp, --header OUT.h or both"},
       {{"embed", manifest, "-o", "x.cpp"}, "prism embed: no function name: give --function NAME"},
       {{"embed", manifest, "-o", "x.cpp", "--function", "my-shaders"},
        "prism embed: --function needs a C++ name such as my::shaders, got 'my-shaders'"},

@@ -5,7 +5,7 @@ namespace prism::pipeline {
 manifest::Manifest assembleManifest(const ManifestInputs& inputs) {
   manifest::Manifest out;
   out.shader = inputs.ast.name;
-  out.source = inputs.path;
+  out.source = mapPathPrefix(inputs.options, inputs.path);
   out.properties.assign(inputs.ast.properties.begin(), inputs.ast.properties.end());
   const CompileOptions& options = inputs.options;
   out.options = {optimizationLevelName(options.optimize), options.stripDebugInfo,

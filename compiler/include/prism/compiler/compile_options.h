@@ -23,7 +23,11 @@ struct CompileOptions {
   bool stripDebugInfo = false;
   scene::ColorSpace colorSpace = scene::ColorSpace::Gamma;  // gamma defines UNITY_COLORSPACE_GAMMA
   bool halfPrecision = false;                 // `half` as 16-bit floats (compileStage)
-  std::vector<std::string> emit;              // any of "glsl", "msl", "hlsl"
+  std::vector<std::string> emit;              // any of "glsl", "glsl-gl", "msl", "hlsl"
+  // OLD=NEW pairs, as compilers' -ffile-prefix-map: a path the manifest
+  // records that starts with OLD starts with NEW instead (the first match
+  // wins), so builds in different folders write the same bytes.
+  std::vector<std::pair<std::string, std::string>> pathPrefixMap;
   unsigned jobs = 0;                          // 0: one per core
   std::optional<std::string> cacheDirectory;  // nullopt: no cache
   IncludeResolver includes;
@@ -44,6 +48,9 @@ struct CompileOptions {
   // Called as unique programs finish (from worker threads, one at a time).
   std::function<void(size_t done, size_t total)> progress;
 };
+
+// `path` with the first matching prefix of options.pathPrefixMap replaced.
+std::string mapPathPrefix(const CompileOptions& options, const std::string& path);
 
 // The shortcut table the options name, else the built-in one.
 const variants::ShortcutTable& shortcutTableOf(const CompileOptions& options);

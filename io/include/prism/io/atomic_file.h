@@ -13,4 +13,10 @@ namespace prism {
 bool writeFileAtomically(const std::string& path, std::string_view content, const SourceLocation& at,
                          DiagnosticList& diagnostics);
 
+// The same, except that a file already holding exactly `content` is left
+// alone, keeping its modification time: a build tool then sees no change and
+// reruns nothing that depends on it (a generated header, say).
+bool writeFileAtomicallyIfChanged(const std::string& path, std::string_view content, const SourceLocation& at,
+                                  DiagnosticList& diagnostics);
+
 }  // namespace prism
