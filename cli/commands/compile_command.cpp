@@ -15,6 +15,7 @@
 #include "prism/compiler/compile_pipeline.h"
 #include "prism/compiler/depfile.h"
 #include "prism/compiler/parallel.h"
+#include "prism/compiler/pipeline/emit_sources.h"
 
 namespace prism::cli {
 namespace {
@@ -34,7 +35,11 @@ options:
   --color-space SPACE          gamma (default; defines UNITY_COLORSPACE_GAMMA) or linear
   --half                       compile half and fixed as 16-bit floats (the device needs shaderFloat16);
                                by default they are 32-bit, as on desktop GPUs
-  --emit LANGS                 also write SPIRV-Cross sources beside each blob: glsl,msl,hlsl
+  --emit LANGS                 also write SPIRV-Cross sources beside each blob, named by stage
+                               (blobs/HASH.frag.glsl): glsl (or glsl-vk: Vulkan GLSL 450),
+                               glsl-gl (OpenGL GLSL 450), msl, hlsl; comma-separated
+  --path-prefix-map OLD=NEW    record a source path starting with OLD as starting with NEW in
+                               the manifest, as -ffile-prefix-map (repeatable; first match wins)
   --cache DIR                  compile cache folder (default $XDG_CACHE_HOME/prism or ~/.cache/prism)
   --no-cache                   compile everything, read and write no cache
   --max-variants N             refuse a pass with more than N variants (default 65536)
@@ -75,7 +80,7 @@ const CommandSpec kCommand{
     "compile",
     kUsage,
     {{"j", true}, {"jobs", true}, {"O", true, false, true}, {"optimize", true},
-     {"strip-debug"}, {"color-space", true}, {"half"}, {"emit", true}, {"cache", true}, {"no-cache"},
+     {"strip-debug"}, {"color-space", true}, {"half"}, {"emit", true}, {"path-prefix-map", true, true}, {"cache", true}, {"no-cache"},
      {"max-variants", true}, {"collection", true, true}, {"always-include", true, true},
      {"depfile", true}, {"json"}},
     OutputOption::Required,
@@ -94,6 +99,7 @@ int runCompileCommand(const std::vector<std::string>& args) {
   const ParsedArguments& parsed = command.parsed;
   auto usageError = [&](const std::string& message) { return command.usageError(message); };
   const std::string& output = *command.output;
+  if (command.outputIsStdout()) return usageError("-o - is not possible: compile writes a folder (a manifest and its blobs)");
   const auto depfile = parsed.value("depfile");
   if (depfile && parsed.positional.size() != 1) return usageError("--depfile takes one input file");
 
@@ -122,12 +128,18 @@ int runCompileCommand(const std::vector<std::string>& args) {
     for (;;) {
       const size_t comma = text->find(',', start);
       const std::string language = text->substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-      if (language != "glsl" && language != "msl" && language != "hlsl")
-        return usageError("--emit takes glsl, msl and hlsl, got '" + language + "'");
+      if (!pipeline::isEmitLanguage(language))
+        return usageError("--emit takes glsl, glsl-vk, glsl-gl, msl and hlsl, got '" + language + "'");
       options.emit.push_back(language);
       if (comma == std::string::npos) break;
       start = comma + 1;
     }
+  }
+  for (const std::string& pair : parsed.values("path-prefix-map")) {
+    const size_t equals = pair.find('=');
+    if (equals == std::string::npos || equals == 0)
+      return usageError("--path-prefix-map takes OLD=NEW with OLD not empty, got '" + pair + "'");
+    options.pathPrefixMap.emplace_back(pair.substr(0, equals), pair.substr(equals + 1));
   }
   if (parsed.has("no-cache") && parsed.has("cache")) return usageError("--cache and --no-cache contradict");
   if (!parsed.has("no-cache")) options.cacheDirectory = parsed.value("cache").value_or(CompileCache::defaultDirectory());
@@ -200,7 +212,12 @@ int runCompileCommand(const std::vector<std::string>& args) {
                 << " bytes -> " << manifest << "\n";
     }
   }
-  if (json) std::cout << (parsed.positional.size() == 1 && !stats.empty() ? stats[0] : stats).dump(2) << '\n';
+  if (json) {
+    // One shape for one file and for many; a file with errors has no entry.
+    nlohmann::ordered_json out = jsonOutput();
+    out["shaders"] = stats;
+    std::cout << out.dump(2) << '\n';
+  }
   return anyErrors ? kExitInputErrors : kExitSuccess;
 }
 

@@ -253,18 +253,30 @@ TEST(Compile, FailuresAreReportedWhereTheyAre) {
   }
 }
 
-TEST(Compile, EmitWritesCrossCompiledSources) {
+TEST(Compile, EmitWritesCrossCompiledSourcesNamedByStage) {
   TempDir out;
   CompileOptions options = baseOptions();
-  options.emit = {"glsl", "msl", "hlsl"};
+  options.emit = {"glsl", "glsl-gl", "msl", "hlsl"};
   DiagnosticList diagnostics;
   auto compiled = compileShader(source("tests/fixtures/compile/fragment-only-keyword.shader"), options, diagnostics);
   ASSERT_TRUE(compiled && writeCompiledShader(*compiled, out.str(), diagnostics));
+  std::map<std::string, std::string> stageOf;
+  for (const manifest::Pass& pass : compiled->manifest.passes)
+    for (const manifest::Variant& variant : pass.variants) {
+      stageOf[variant.vertexBlob] = "vert";
+      stageOf[variant.fragmentBlob] = "frag";
+    }
+  ASSERT_EQ(stageOf.size(), compiled->blobs.size());
   for (const auto& [hash, blob] : compiled->blobs) {
-    EXPECT_NE(test::readFileOrEmpty(out.str() + "/blobs/" + hash + ".glsl").find("#version 450"), std::string::npos);
-    EXPECT_NE(test::readFileOrEmpty(out.str() + "/blobs/" + hash + ".msl").find("#include <metal_stdlib>"),
-              std::string::npos);
-    EXPECT_NE(test::readFileOrEmpty(out.str() + "/blobs/" + hash + ".hlsl").find("main("), std::string::npos);
+    const std::string base = out.str() + "/blobs/" + hash + "." + stageOf[hash];
+    const std::string vulkan = test::readFileOrEmpty(base + ".glsl");
+    EXPECT_NE(vulkan.find("#version 450"), std::string::npos) << base;
+    const std::string opengl = test::readFileOrEmpty(base + ".gl.glsl");
+    EXPECT_NE(opengl.find("#version 450"), std::string::npos) << base;
+    // Vulkan GLSL names descriptor sets; OpenGL GLSL has none.
+    EXPECT_EQ(opengl.find("set = "), std::string::npos) << base;
+    EXPECT_NE(test::readFileOrEmpty(base + ".msl").find("#include <metal_stdlib>"), std::string::npos);
+    EXPECT_NE(test::readFileOrEmpty(base + ".hlsl").find("main("), std::string::npos);
   }
 }
 
