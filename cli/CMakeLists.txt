@@ -20,6 +20,7 @@ target_link_libraries(prism_bootstrap PRIVATE prism_cli_build prism_warnings)
 
 # The subcommands as a library (so tests can call them), and the thin executable.
 add_library(prism_cli
+  frame_debug.cpp
   commands/variants_command.cpp
   commands/reflect_command.cpp
   commands/render_command.cpp

@@ -3,10 +3,25 @@
 #include <iostream>
 
 #include "commands/commands.h"
+#include "prism/io/atomic_file.h"
 #include "prism/io/read_file.h"
 #include "shaderlib_location.h"
 
 namespace prism::cli {
+
+nlohmann::ordered_json jsonOutput() {
+  nlohmann::ordered_json j;
+  j["formatVersion"] = kJsonFormatVersion;
+  return j;
+}
+
+bool writeOutput(const std::string& path, const std::string& content, DiagnosticList& diagnostics) {
+  if (path != "-") return writeFileAtomically(path, content, {path, 0, 0}, diagnostics);
+  std::cout.write(content.data(), static_cast<std::streamsize>(content.size()));
+  std::cout.flush();
+  if (!std::cout) diagnostics.error({"<stdout>", 0, 0}, "cannot write to standard output");
+  return static_cast<bool>(std::cout);
+}
 
 int CommandArguments::usageError(const std::string& message) const { return cli::usageError(command, message); }
 

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "command_line.h"
 #include "diagnostics_output.h"
 #include "prism/compiler/compile_options.h"
@@ -46,6 +48,14 @@ struct CommandSpec {
   "  -D NAME[=VALUE]              define a macro after the profile's (repeatable; VALUE defaults to 1)\n" \
   "  -U NAME                      remove a macro the profile or an earlier -D defines (repeatable)\n"
 
+// Every --json output is one JSON object whose first member is
+// "formatVersion" (docs/JSON.md documents each, field by field); the version
+// changes when a field changes meaning or goes away.
+constexpr int kJsonFormatVersion = 1;
+
+// {"formatVersion": kJsonFormatVersion}, to add a command's fields to.
+nlohmann::ordered_json jsonOutput();
+
 struct CommandArguments {
   std::string command;
   ParsedArguments parsed;             // the command's own options and the positional arguments
@@ -56,7 +66,13 @@ struct CommandArguments {
   int usageError(const std::string& message) const;
   // The diagnostics on stderr in the chosen format.
   void report(const DiagnosticList& diagnostics) const;
+  // Whether the output is `-o -`: standard output.
+  bool outputIsStdout() const { return output && *output == "-"; }
 };
+
+// `content` to `path` (atomically), or to standard output when `path` is "-";
+// false, with an error at `path`, when it cannot be written.
+bool writeOutput(const std::string& path, const std::string& content, DiagnosticList& diagnostics);
 
 struct CommandStart {
   std::optional<int> exitNow;  // set when --help was shown (0) or the usage is wrong (2)

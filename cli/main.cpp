@@ -8,6 +8,10 @@
 #include <vector>
 
 #include "commands/commands.h"
+#include "prism/compiler/glslang_frontend.h"
+#include "prism/compiler/pipeline/emit_sources.h"
+#include "prism/compiler/spirv_tools.h"
+#include "prism/runtime/vulkan_context.h"
 
 namespace {
 
@@ -18,7 +22,17 @@ std::string usage() {
     name.resize(11, ' ');
     text += "  " + name + command.summary + "\n";
   }
-  return text + "\nRun 'prism <command> --help' for the options of a command.\n";
+  return text + "\nRun 'prism help <command>' or 'prism <command> --help' for the options of a command.\n";
+}
+
+// What this prism was built with, one library a line, then the Vulkan
+// loader and driver it finds now.
+std::string versionText() {
+  std::string text = std::string("prism ") + PRISM_VERSION + "\n";
+  for (const std::string& line : {prism::glslangVersion(), prism::spirvToolsVersion(), prism::pipeline::spirvCrossVersion()})
+    text += "  " + line + "\n";
+  for (const std::string& line : prism::vk::vulkanVersions()) text += "  " + line + "\n";
+  return text;
 }
 
 }  // namespace
@@ -32,13 +46,20 @@ int main(int argc, char** argv) {
   }
   const std::string command = args.front();
   args.erase(args.begin());
-  if (command == "-h" || command == "--help" || command == "help") {
+  if (command == "-h" || command == "--help" || (command == "help" && args.empty())) {
     std::cout << usage();
     return kExitSuccess;
   }
   if (command == "--version") {
-    std::cout << "prism " << PRISM_VERSION << '\n';
+    std::cout << versionText();
     return kExitSuccess;
+  }
+  if (command == "help" && !args.empty()) {
+    // `prism help COMMAND` is `prism COMMAND --help`.
+    for (const Subcommand& subcommand : subcommands())
+      if (args.front() == subcommand.name) return subcommand.run({"--help"});
+    std::cerr << "prism help: unknown command '" << args.front() << "'\n" << usage();
+    return kExitUsage;
   }
   for (const Subcommand& subcommand : subcommands()) {
     if (command != subcommand.name) continue;

@@ -8,6 +8,8 @@ target_compile_definitions(prism_test_support PUBLIC
   PRISM_EXECUTABLE="$<TARGET_FILE:prism>")
 target_link_libraries(prism_test_support PUBLIC GTest::gtest nlohmann_json::nlohmann_json)
 add_dependencies(prism_test_support prism)
+# `prism --version`'s first line, for the CLI tests.
+set_source_files_properties(unit/cli_test.cpp PROPERTIES COMPILE_DEFINITIONS PRISM_TEST_VERSION="${PROJECT_VERSION}")
 
 # The golden image rule, for the render tests and for scripts.
 add_library(prism_golden_image STATIC support/golden_image.cpp)
@@ -120,5 +122,8 @@ gtest_discover_tests(prism_shaderlib_tests TEST_PREFIX "shaderlib." DISCOVERY_TI
   PROPERTIES LABELS shaderlib)
 
 # The module graph of docs/ARCHITECTURE.md, checked on every #include.
+# `prism variants -` reads the shader from standard input.
+add_test(NAME cli.stdin COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/stdin_test.sh $<TARGET_FILE:prism> ${PROJECT_SOURCE_DIR})
+
 add_test(NAME architecture.module_graph
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/architecture/module_graph_test.sh ${PROJECT_SOURCE_DIR})

@@ -85,7 +85,7 @@ for shader in "${shaders[@]}"; do
     inblock { print > file; next }
     /^[ \t]*CGPROGRAM/ { file = dir "/" n ".snippet" (k++) ".cg"; inblock = 1; printf "" > file }
   ' "$shader"
-  jq -r --arg shader "$shader" '.passes[] | select(.hasProgram) |
+  jq -r --arg shader "$shader" '.shaders[0].passes[] | select(.hasProgram) |
       [.index, .snippet, (.lightMode // ""), (.variants | length)] | map(tostring) | join("\u001f")' "$json" |
   while IFS=$'\x1f' read -r pass snippet lightmode count; do
     src="$outdir/src/$n.snippet$snippet.cg"
@@ -98,7 +98,7 @@ for shader in "${shaders[@]}"; do
     [[ -n "$lightmode" ]] && common+=("-DUNITY_PASS_${lightmode^^}=1")
     # One line per variant: vertex keywords, fragment keywords, all keywords; separated by
     # \x1f, not tabs: `read` would merge runs of tabs and lose empty fields.
-    jq -r --argjson pass "$pass" '.passes[] | select(.index == $pass) |
+    jq -r --argjson pass "$pass" '.shaders[0].passes[] | select(.index == $pass) |
         (.keywords | map({(.name): .stages}) | add // {}) as $stages |
         .variants[] |
         [ (map(select($stages[.] != "fragment")) | join(" ")),

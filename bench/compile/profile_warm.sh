@@ -48,7 +48,7 @@ t "warm cache, new output folder (stamp missed), -j2" "$P" compile -j2 --cache "
 t "warm cache, new output folder (stamp missed), -j1" "$P" compile -j1 --cache "$work/cache" -o "$work/out-b" "${files[@]}"
 t "warm cache, same files spelled relative (cd set; *.shader), -j2" \
   bash -c 'cd "$1/set" && "$2" compile -j2 --cache "$1/cache" -o "$1/out-c" --json *.shader >"$1/relative.json" 2>/dev/null' _ "$work" "$P"
-jq -r '"  (relative spelling: \([.[].compiled] | add) compiled, \([.[].cacheHits] | add) cache hits: the cache key holds the path as spelled)"' "$work/relative.json"
+jq -r '"  (relative spelling: \([.shaders[].compiled] | add) compiled, \([.shaders[].cacheHits] | add) cache hits: the cache key holds the path as spelled)"' "$work/relative.json"
 
 if ! perf record -o /dev/null true >/dev/null 2>&1; then
   echo "perf does not work here; timings only"

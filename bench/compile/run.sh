@@ -100,8 +100,8 @@ prism_run() {
   CPU_S=$(awk -F': ' '/User time|System time/ { s += $2 } END { printf "%.2f", s }' "$raw/$name.time")
   OTHER_S=$(others "$b0" "$CPU_S")
   echo "$name wall $WALL cpu $CPU_S ($CPU_PCT) others $OTHER_S" >>"$raw/runs.log"
-  # a single file prints one object, several an array: make it an array
-  jq 'if type == "array" then . else [.] end' "$raw/$name.json" >"$raw/$name.stats.json"
+  # the list of shaders, one entry per file
+  jq '.shaders' "$raw/$name.json" >"$raw/$name.stats.json"
 }
 stat_sum() { jq "[.[].$1] | add" "$raw/$2.stats.json"; }
 
@@ -250,7 +250,7 @@ tut_cs=$(stat_sum compileSeconds tutorial-cold-1 | awk '{ printf "%.3f", $1 }')
 floor_walls=()
 for r in $(seq 1 "$repeats"); do
   t0=${EPOCHREALTIME/./}
-  /usr/bin/time -v -o "$raw/floor.time" "$PRISM" --version >/dev/null
+  /usr/bin/time -v -o "$raw/floor.time" "$PRISM" --help >/dev/null
   t1=${EPOCHREALTIME/./}
   floor_walls+=("$(seconds "$t0" "$t1")")
 done
@@ -295,7 +295,7 @@ cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
   echo "| (c) \`prism compile\` warm no-op (same cache, same output) | $warm s | $(median "${warm_cpus[@]}") s | $(median "${warm_other[@]}") s | $(pct "$warm" "$cold") of cold |"
   echo "| (c2) \`prism compile\` warm cache, new output folder (all cache hits, no stamp) | $wcache s | $(median "${wcache_cpus[@]}") s | $(median "${wcache_other[@]}") s | $(pct "$wcache" "$cold") of cold |"
   echo "| (e) ideal: compileSeconds $cs s / $jobs cores | $ideal s | | | cold is $(ratio "$cold" "$ideal")x the ideal |"
-  echo "| floor: \`prism --version\` (process start, same timing harness) | $floor s | | | $(pct "$floor" "$cold") of cold |"
+  echo "| floor: \`prism --help\` (process start, same timing harness) | $floor s | | | $(pct "$floor" "$cold") of cold |"
   echo "| (f) peak RSS, cold run | $((rss / 1024)) MiB | | | (warm no-op: $((wrss / 1024)) MiB) |"
   echo
   echo "compileSeconds sums each program's wall time on its thread, so time lost to other processes inflates it."
@@ -318,7 +318,7 @@ cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
   echo "| \`prism compile\` cold | $tcold s ($(ratio "$tut_base" "$tcold")x faster than the baseline) |"
   echo "| \`prism compile\` warm no-op | $twarm s ($(pct "$twarm" "$tcold") of cold) |"
   echo "| \`prism compile\` warm cache, new output folder | $twcache s ($(pct "$twcache" "$tcold") of cold) |"
-  echo "| floor: \`prism --version\` | $floor s |"
+  echo "| floor: \`prism --help\` | $floor s |"
   echo "| ideal: compileSeconds $tut_cs s / $jobs | $(awk -v c="$tut_cs" -v j="$jobs" 'BEGIN { printf "%.3f", c / j }') s |"
   echo "| peak RSS, cold | $(( $(median "${tut_rss[@]}") / 1024 )) MiB |"
 } | tee "$work/results.md"

@@ -75,7 +75,7 @@ for scene in "$work"/large/*.scene.json; do
 done
 
 median() { sort -g | awk '{v[NR] = $1} END {print v[int((NR + 1) / 2)]}'; }
-stat() { for ((run = 1; run <= repeats; ++run)); do jq -r ".$3" "$work/raw/$1-$2-$run.json"; done | median; }
+stat() { for ((run = 1; run <= repeats; ++run)); do jq -r ".shaders[0].$3" "$work/raw/$1-$2-$run.json"; done | median; }
 
 {
   echo "| shader | build | variants | stripped | unique stage programs | blobs | bytes | wall (s, median of $repeats) |"

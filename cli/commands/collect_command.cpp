@@ -19,7 +19,7 @@ writes them as a variant collection (docs/COLLECTIONS.md) for
 'prism compile --collection'.
 
 options:
-  -o, --output FILE            the collection to write (required)
+  -o, --output FILE            the collection to write (required; - for standard output)
 )" PRISM_SHADER_SOURCE_USAGE R"(  --max-variants N             expand passes of up to N variants (default 65536); compiling
                                from the collection needs no such limit
   --json                       print the collection on stdout as well
@@ -62,10 +62,11 @@ int runCollectCommand(const std::vector<std::string>& args) {
   std::optional<VariantCollection> collection;
   if (!diagnostics.hasErrors()) collection = tools::collectSceneVariants(scenes, options, diagnostics);
   const std::string text = collection ? collectionJson(*collection).dump(2) + "\n" : "";
-  if (collection && !diagnostics.hasErrors()) writeFileAtomically(output, text, {output, 0, 0}, diagnostics);
+  if (collection && !diagnostics.hasErrors()) writeOutput(output, text, diagnostics);
   command.report(diagnostics);
   if (!collection || diagnostics.hasErrors()) return kExitInputErrors;
 
+  if (command.outputIsStdout()) return kExitSuccess;  // the collection was the output
   if (parsed.has("json")) {
     std::cout << text;
     return kExitSuccess;

@@ -13,6 +13,7 @@
 #include "prism/compiler/reflection.h"
 #include "prism/manifest/manifest_reader.h"
 #include "prism/io/read_file.h"
+#include "prism/manifest/content_hash.h"
 #include "prism/manifest/manifest_writer.h"
 
 namespace prism::cli {
@@ -32,8 +33,17 @@ options:
 exit status: 0 success, 1 errors in the input, 2 bad usage
 )";
 
+struct VariantUse {
+  size_t pass = 0;
+  std::vector<std::string> keywords;
+};
+
 struct Titled {
   std::string title;  // what the blob is: file, stage, variants that use it
+  std::string hash;   // the SHA-256 of its SPIR-V
+  std::string file;   // blobs/HASH.spv in a manifest, else the .spv given
+  uint64_t bytes = 0;
+  std::vector<VariantUse> usedBy;  // empty for a .spv file
   StageReflection reflection;
 };
 
@@ -77,21 +87,21 @@ bool readManifest(const std::string& path, const std::string& text, std::vector<
                   DiagnosticList& diagnostics) {
   auto parsed = manifest::parseManifest(text, path, diagnostics);
   if (!parsed) return false;
-  std::map<std::string, std::vector<std::string>> users;
-  for (const manifest::Pass& pass : parsed->passes) {
-    for (const manifest::Variant& variant : pass.variants) {
-      std::string keywords;
-      for (const std::string& k : variant.keywords) keywords += (keywords.empty() ? "" : " ") + k;
-      if (keywords.empty()) keywords = "<no keywords defined>";
-      const std::string who = "pass #" + std::to_string(pass.index) + " " + keywords;
-      for (const std::string* hash : {&variant.vertexBlob, &variant.fragmentBlob}) users[*hash].push_back(who);
-    }
-  }
+  std::map<std::string, std::vector<VariantUse>> users;
+  for (const manifest::Pass& pass : parsed->passes)
+    for (const manifest::Variant& variant : pass.variants)
+      for (const std::string* hash : {&variant.vertexBlob, &variant.fragmentBlob})
+        users[*hash].push_back({pass.index, variant.keywords});
   for (auto& [hash, blob] : parsed->blobs) {
     std::string title = manifest::blobFileName(hash) + " (" + stageName(blob.reflection.stage) + ", " +
                         blob.reflection.entryPoint + ", " + std::to_string(blob.bytes) + " bytes)";
-    for (const std::string& who : users[hash]) title += "\n  used by " + who;
-    out.push_back({title, std::move(blob.reflection)});
+    for (const VariantUse& use : users[hash]) {
+      std::string keywords;
+      for (const std::string& k : use.keywords) keywords += (keywords.empty() ? "" : " ") + k;
+      if (keywords.empty()) keywords = "<no keywords defined>";
+      title += "\n  used by pass #" + std::to_string(use.pass) + " " + keywords;
+    }
+    out.push_back({title, hash, manifest::blobFileName(hash), blob.bytes, users[hash], std::move(blob.reflection)});
   }
   return true;
 }
@@ -125,7 +135,7 @@ int runReflectCommand(const std::vector<std::string>& args) {
         std::memcpy(words.data(), bytes->data(), bytes->size());
         if (auto reflection = reflectSpirv(words, {path, 0, 0}, diagnostics))
           entries.push_back({path + " (" + stageName(reflection->stage) + ", " + reflection->entryPoint + ")",
-                             std::move(*reflection)});
+                             sha256Hex(*bytes), path, bytes->size(), {}, std::move(*reflection)});
       }
     } else {
       readManifest(path, *bytes, entries, diagnostics);
@@ -136,9 +146,22 @@ int runReflectCommand(const std::vector<std::string>& args) {
     return kExitInputErrors;
   }
   if (parsed.has("json")) {
-    nlohmann::ordered_json list = nlohmann::ordered_json::array();
-    for (const Titled& e : entries) list.push_back(manifest::reflectionJson(e.reflection));
-    std::cout << (entries.size() == 1 ? list[0] : list).dump(2) << '\n';
+    // One shape for a manifest and for a .spv file: a list of blobs.
+    nlohmann::ordered_json out = jsonOutput();
+    out["file"] = path;
+    out["blobs"] = nlohmann::ordered_json::array();
+    for (const Titled& e : entries) {
+      nlohmann::ordered_json usedBy = nlohmann::ordered_json::array();
+      for (const VariantUse& use : e.usedBy) usedBy.push_back({{"pass", use.pass}, {"keywords", use.keywords}});
+      out["blobs"].push_back({{"hash", e.hash},
+                              {"file", e.file},
+                              {"bytes", e.bytes},
+                              {"stage", stageName(e.reflection.stage)},
+                              {"entryPoint", e.reflection.entryPoint},
+                              {"usedBy", usedBy},
+                              {"reflection", manifest::reflectionJson(e.reflection)}});
+    }
+    std::cout << out.dump(2) << '\n';
   } else {
     for (size_t i = 0; i < entries.size(); ++i) {
       if (i) std::cout << "\n";

@@ -1,5 +1,6 @@
 // prism render: a scene through Unity's forward path on Vulkan, to a PNG.
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -7,6 +8,8 @@
 
 #include "../command_preamble.h"
 #include "commands.h"
+#include "../frame_debug.h"
+#include "../variants_report.h"
 #include "prism/io/atomic_file.h"
 #include "prism/runtime/renderer.h"
 #include "prism/scene/png.h"
@@ -32,7 +35,9 @@ options:
   --no-batching                turn dynamic batching off
   --float                      render into an RGBA32F target (the PNG is still 8-bit)
   --half                       compile on the fly with half as 16-bit floats (prism compile --half)
-  --frame-debug DIR            one PNG per draw call (the target after it) and draws.json
+  --frame-debug DIR            per draw call the target after it (draw-NNNN.png), the pixels it
+                               changed over the target before it (draw-NNNN.changed.png), and
+                               draws.json: state, uniforms and textures of each draw (docs/JSON.md)
   --stats                      print frame statistics
   --json                       print the statistics as JSON
   --diagnostics-format FORMAT  text (default) or json, for messages on stderr
@@ -84,10 +89,19 @@ nlohmann::ordered_json drawsJson(const runtime::RenderResult& r) {
                     {"exactVariant", d.exactVariant},
                     {"blend", d.blend},
                     {"zWrite", d.zWrite ? "On" : "Off"},
+                    {"zTest", d.zTest},
+                    {"cull", d.cull},
+                    {"colorMask", d.colorMask},
+                    {"queue", d.queue.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(d.queue)},
                     {"light", d.light.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(d.light)},
-                    {"image", "draw-" + std::to_string(i) + ".png"}});
+                    {"uniforms", d.uniforms},
+                    {"textures", d.textures},
+                    {"image", drawImageName(i, r.draws.size())},
+                    {"changedPixels", drawImageName(i, r.draws.size(), "changed")}});
   }
-  return list;
+  nlohmann::ordered_json out = jsonOutput();
+  out["draws"] = list;
+  return out;
 }
 
 void printStats(const runtime::RenderResult& r) {
@@ -149,9 +163,10 @@ int runRenderCommand(const std::vector<std::string>& args) {
   DiagnosticList diagnostics;
   auto scene = scene::loadScene(parsed.positional[0], diagnostics);
   std::optional<runtime::RenderResult> result;
-  std::vector<scene::Image> afterEachDraw;  // with --frame-debug: the target after each draw
+  // With --frame-debug: the target before any draw (cleared, with the sky), then after each.
+  std::vector<scene::Image> targets;
   const runtime::FrameInspector keepEachDraw = [&](runtime::FrameReplay& frame) {
-    for (size_t k = 1; k <= frame.drawCount(); ++k) afterEachDraw.push_back(frame.draw(k));
+    for (size_t k = 0; k <= frame.drawCount(); ++k) targets.push_back(frame.draw(k));
   };
   runtime::Renderer renderer(setup);
   if (scene) result = renderer.render(*scene, options, diagnostics, frameDebug ? keepEachDraw : runtime::FrameInspector());
@@ -165,18 +180,28 @@ int runRenderCommand(const std::vector<std::string>& args) {
     if (frameDebug) std::filesystem::create_directories(*frameDebug, ignored);
     if (!diagnostics.hasErrors()) scene::writePng(result->image, output, diagnostics);
     if (frameDebug && !diagnostics.hasErrors()) {
-      for (size_t i = 0; i < afterEachDraw.size(); ++i)
-        scene::writePng(afterEachDraw[i], *frameDebug + "/draw-" + std::to_string(i) + ".png", diagnostics);
+      const size_t draws = targets.empty() ? 0 : targets.size() - 1;
+      for (size_t i = 0; i < draws; ++i) {
+        scene::writePng(targets[i + 1], *frameDebug + "/" + drawImageName(i, draws), diagnostics);
+        scene::writePng(highlightChangedPixels(targets[i], targets[i + 1]),
+                        *frameDebug + "/" + drawImageName(i, draws, "changed"), diagnostics);
+      }
       writeFileAtomically(*frameDebug + "/draws.json", drawsJson(*result).dump(2) + "\n", {*frameDebug, 0, 0},
                           diagnostics);
     }
   }
   command.report(diagnostics);
-  if (!result || diagnostics.hasErrors()) return kExitInputErrors;
-  if (parsed.has("json"))
-    std::cout << statsJson(*result).dump(2) << "\n";
-  else if (parsed.has("stats"))
-    printStats(*result);
+  const bool failed = !result || diagnostics.hasErrors();
+  if (parsed.has("json")) {
+    // A failed render prints the same object, with its diagnostics and without statistics.
+    nlohmann::ordered_json out = jsonOutput();
+    out["succeeded"] = !failed;
+    out["diagnostics"] = diagnosticsJson(diagnostics);
+    if (!failed) out.update(statsJson(*result));
+    std::cout << out.dump(2) << "\n";
+  }
+  if (failed) return kExitInputErrors;
+  if (!parsed.has("json") && parsed.has("stats")) printStats(*result);
   return kExitSuccess;
 }
 

@@ -1,5 +1,6 @@
 // prism variants: how many variants each pass of each shader makes.
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -18,6 +19,7 @@ const char* const kUsage = R"(usage: prism variants [options] FILE...
 
 Shows the passes of each ShaderLab file and the keyword variants each pass
 makes, in the format of Unity's "Compile and show code" variant overview.
+A FILE of - is the shader on standard input (<stdin> in messages).
 
 options:
   --json                       print a JSON report instead of text
@@ -89,10 +91,22 @@ int runVariantsCommand(const std::vector<std::string>& args) {
 
   std::vector<ShaderReport> reports;
   bool anyErrors = false;
+  if (std::count(parsed.positional.begin(), parsed.positional.end(), "-") > 1)
+    return command.usageError("standard input (-) can be read once");
   for (const std::string& path : parsed.positional) {
     ShaderReport& report = reports.emplace_back();
     report.file = path;
-    if (auto shader = shaderlab::parseShaderLabFile(path, report.diagnostics)) {
+    // "-" is the shader on standard input; its #includes are found from the current folder.
+    std::optional<shaderlab::Shader> shader;
+    if (path == "-") {
+      report.file = "<stdin>";
+      std::ostringstream text;
+      text << std::cin.rdbuf();
+      shader = shaderlab::parseShaderLab(text.str(), report.file, report.diagnostics);
+    } else {
+      shader = shaderlab::parseShaderLabFile(path, report.diagnostics);
+    }
+    if (shader) {
       report.shader = std::make_unique<shaderlab::Shader>(std::move(*shader));
       report.passes = expandShaderVariants(*report.shader, shortcuts, expansion, report.diagnostics, &includes);
       report.scenesGiven = sceneUse.has_value();
@@ -103,13 +117,10 @@ int runVariantsCommand(const std::vector<std::string>& args) {
   }
 
   if (json) {
-    nlohmann::ordered_json out;
-    if (reports.size() == 1) {
-      out = variantsJson(reports[0], listLimit);
-    } else {
-      out = nlohmann::ordered_json::array();
-      for (const ShaderReport& report : reports) out.push_back(variantsJson(report, listLimit));
-    }
+    // One shape for one file and for many.
+    nlohmann::ordered_json out = jsonOutput();
+    out["shaders"] = nlohmann::ordered_json::array();
+    for (const ShaderReport& report : reports) out["shaders"].push_back(variantsJson(report, listLimit));
     std::cout << out.dump(2) << '\n';
     return anyErrors ? kExitInputErrors : kExitSuccess;
   }

@@ -36,15 +36,19 @@ std::shared_ptr<const std::string> SourceFileCache::read(const std::string& path
     std::lock_guard<std::mutex> lock(mutex_);
     if (auto it = files_.find(path); it != files_.end()) return it->second;
   }
-  std::ifstream in(path, std::ios::binary);
+  DiagnosticList problems;
   std::shared_ptr<const std::string> text;
-  if (in) {
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    text = std::make_shared<const std::string>(buffer.str());
-  }
+  if (std::optional<std::string> content = readSourceFile(path, problems))
+    text = std::make_shared<const std::string>(std::move(*content));
   std::lock_guard<std::mutex> lock(mutex_);
+  if (!text && !problems.empty()) problems_.emplace(path, problems.items().front().message);
   return files_.emplace(path, text).first->second;
+}
+
+std::string SourceFileCache::whyUnreadable(const std::string& path) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = problems_.find(path);
+  return it == problems_.end() ? std::string() : it->second;
 }
 
 std::set<std::string> SourceFileCache::filesRead() const {

@@ -15,7 +15,7 @@ std::optional<std::string> readSourceFile(const std::string& path, DiagnosticLis
   // O_NONBLOCK: opening a FIFO must not wait for a writer; it is refused below.
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) {
-    diagnostics.error(at, errno == ENOENT ? "cannot open file" : std::string("cannot open file: ") + std::strerror(errno));
+    diagnostics.error(at, std::string("cannot open file: ") + std::strerror(errno));
     return std::nullopt;
   }
   struct stat status{};

@@ -3,6 +3,23 @@
 #include <algorithm>
 
 namespace prism::runtime {
+namespace {
+
+std::string textureDescription(const scene::Scene& scene, const TextureSource& t) {
+  const auto lightName = [&] { return t.light < scene.lights.size() ? scene.lights[t.light].name : std::string("?"); };
+  switch (t.kind) {
+    case TextureSource::Kind::File: return "file " + t.name;
+    case TextureSource::Kind::Default: return "default " + t.name;
+    case TextureSource::Kind::Falloff: return "light falloff";
+    case TextureSource::Kind::DefaultSpotCookie: return "default spot cookie";
+    case TextureSource::Kind::LightCookie2D: return "light cookie of " + lightName() + " (" + t.name + ")";
+    case TextureSource::Kind::LightCookieCube: return "light cube cookie of " + lightName() + " (" + t.name + ")";
+    case TextureSource::Kind::ReflectionProbe: return "reflection probe (the sky)";
+  }
+  return "?";
+}
+
+}  // namespace
 
 void describeFrame(const scene::Scene& scene, const FramePlan& plan, FrameStats& stats, std::vector<DrawInfo>& draws) {
   stats.drawCalls = plan.draws.size();
@@ -34,7 +51,18 @@ void describeFrame(const scene::Scene& scene, const FramePlan& plan, FrameStats&
                                                 manifest::enumName(draw.state.blend.dst)
                                           : "Off";
     info.zWrite = draw.state.zWrite;
+    info.zTest = manifest::enumName(draw.state.zTest);
+    info.cull = manifest::enumName(draw.state.cull);
+    info.colorMask = manifest::colorMaskName(draw.state.colorMask);
+    if (const std::string* queue = manifest::findTag(draw.pass->tags, "Queue")) info.queue = *queue;
     if (draw.light) info.light = scene.lights[draw.light->light].name;
+    info.uniforms = draw.values;
+    for (const auto& [name, matrix] : draw.matrices) {
+      std::vector<double>& numbers = info.uniforms[name];
+      numbers.clear();
+      for (const auto& column : matrix.m) numbers.insert(numbers.end(), column.begin(), column.end());
+    }
+    for (const auto& [name, texture] : draw.textures) info.textures[name] = textureDescription(scene, texture);
     draws.push_back(std::move(info));
   }
 }

@@ -400,4 +400,55 @@ void Context::clearValidationMessages() {
   if (validationLog_) validationLog_->clear();
 }
 
+namespace {
+
+std::string versionText(uint32_t version) {
+  return std::to_string(VK_API_VERSION_MAJOR(version)) + "." + std::to_string(VK_API_VERSION_MINOR(version)) + "." +
+         std::to_string(VK_API_VERSION_PATCH(version));
+}
+
+}  // namespace
+
+std::vector<std::string> vulkanVersions() {
+  std::vector<std::string> lines = {"Vulkan headers " + versionText(VK_HEADER_VERSION_COMPLETE)};
+  uint32_t loader = VK_API_VERSION_1_0;
+  if (vkEnumerateInstanceVersion(&loader) != VK_SUCCESS) {
+    lines.push_back("Vulkan loader: not usable");
+    return lines;
+  }
+  lines.push_back("Vulkan loader " + versionText(loader));
+  VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+  app.pApplicationName = "prism --version";
+  app.apiVersion = std::min(loader, static_cast<uint32_t>(VK_API_VERSION_1_3));
+  VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+  info.pApplicationInfo = &app;
+  VkInstance instance = VK_NULL_HANDLE;
+  if (vkCreateInstance(&info, nullptr, &instance) != VK_SUCCESS) {
+    lines.push_back("Vulkan driver: none could be loaded");
+    return lines;
+  }
+  uint32_t count = 0;
+  vkEnumeratePhysicalDevices(instance, &count, nullptr);
+  std::vector<VkPhysicalDevice> devices(count);
+  if (count > 0) vkEnumeratePhysicalDevices(instance, &count, devices.data());
+  devices.resize(count);
+  if (devices.empty()) lines.push_back("Vulkan driver: no device found");
+  for (VkPhysicalDevice device : devices) {
+    VkPhysicalDeviceProperties properties;
+    vkGetPhysicalDeviceProperties(device, &properties);
+    std::string line = "Vulkan driver";
+    // The driver's own name and version need Vulkan 1.2's driver properties.
+    if (properties.apiVersion >= VK_API_VERSION_1_2 && app.apiVersion >= VK_API_VERSION_1_2) {
+      VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+      VkPhysicalDeviceProperties2 properties2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+      properties2.pNext = &driver;
+      vkGetPhysicalDeviceProperties2(device, &properties2);
+      line += std::string(" ") + driver.driverName + ": " + driver.driverInfo;
+    }
+    lines.push_back(line + " (" + properties.deviceName + ", Vulkan " + versionText(properties.apiVersion) + ")");
+  }
+  vkDestroyInstance(instance, nullptr);
+  return lines;
+}
+
 }  // namespace prism::vk

@@ -68,7 +68,7 @@ TEST(CliPreamble, ReflectReportsDiagnosticsAsJson) {
   const auto j = nlohmann::json::parse(r.err);
   ASSERT_EQ(j.size(), 1u);
   EXPECT_EQ(j[0]["file"], "no/such.manifest.json");
-  EXPECT_EQ(j[0]["message"], "cannot open file");
+  EXPECT_EQ(j[0]["message"], "cannot open file: No such file or directory");
 }
 
 }  // namespace

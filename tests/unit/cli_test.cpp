@@ -2,10 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "prism/scene/png.h"
 #include "run_command.h"
 #include "temp_dir.h"
 
@@ -28,6 +30,33 @@ TEST(Cli, EveryCommandHasHelp) {
     EXPECT_NE(r.out.find("usage: prism"), std::string::npos);
     EXPECT_EQ(r.err, "");
   }
+}
+
+// --version names the libraries prism was built with and the Vulkan it finds.
+TEST(Cli, VersionListsTheLibrariesAndVulkan) {
+  const auto r = runPrism({"--version"});
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(r.out.rfind("prism " PRISM_TEST_VERSION "\n", 0), 0u) << r.out;
+  for (const char* line : {"\n  glslang 1", "\n  SPIRV-Tools v", "\n  SPIRV-Cross C API ", "\n  Vulkan headers 1.",
+                           "\n  Vulkan loader 1.", "\n  Vulkan driver "})
+    EXPECT_NE(r.out.find(line), std::string::npos) << line << " in:\n" << r.out;
+}
+
+// `prism help COMMAND` is `prism COMMAND --help`.
+TEST(Cli, HelpCommandShowsTheCommandsHelp) {
+  for (const char* command : {"compile", "render", "reflect", "variants", "embed", "collect", "validate"}) {
+    const auto help = runPrism({"help", command});
+    EXPECT_EQ(help.exitCode, 0) << command;
+    EXPECT_EQ(help.out, runPrism({command, "--help"}).out) << command;
+    EXPECT_EQ(help.out.rfind(std::string("usage: prism ") + command, 0), 0u) << help.out;
+  }
+  const auto plain = runPrism({"help"});
+  EXPECT_EQ(plain.exitCode, 0);
+  EXPECT_NE(plain.out.find("Run 'prism help <command>'"), std::string::npos) << plain.out;
+  const auto unknown = runPrism({"help", "frobnicate"});
+  EXPECT_EQ(unknown.exitCode, 2);
+  EXPECT_EQ(unknown.err.substr(0, unknown.err.find('\n')), "prism help: unknown command 'frobnicate'");
 }
 
 TEST(Cli, UsageErrorsExitWithTwo) {
@@ -57,7 +86,7 @@ TEST(Cli, UsageErrorsExitWithTwo) {
 TEST(Cli, MissingFileIsAnInputError) {
   const auto r = runPrism({"variants", "no/such.shader"});
   EXPECT_EQ(r.exitCode, 1);
-  EXPECT_EQ(r.err, "no/such.shader: error: cannot open file\n");
+  EXPECT_EQ(r.err, "no/such.shader: error: cannot open file: No such file or directory\n");
   EXPECT_EQ(r.out, "");
 }
 
@@ -68,17 +97,22 @@ TEST(Cli, JsonDiagnosticsFormat) {
   ASSERT_EQ(j.size(), 1u);
   EXPECT_EQ(j[0]["severity"], "error");
   EXPECT_EQ(j[0]["file"], "no/such.shader");
-  EXPECT_EQ(j[0]["message"], "cannot open file");
+  EXPECT_EQ(j[0]["message"], "cannot open file: No such file or directory");
 }
 
-TEST(Cli, SeveralFilesGiveAJsonArrayAndTextWithHeaders) {
-  const std::vector<std::string> files = {kTutorial, kTutorial};
+TEST(Cli, OneFileAndSeveralGiveTheSameJsonShapeAndTextWithHeaders) {
   auto r = runPrism({"variants", "--json", kTutorial, kTutorial});
   EXPECT_EQ(r.exitCode, 0);
-  const auto j = nlohmann::json::parse(r.out);
-  ASSERT_TRUE(j.is_array());
-  EXPECT_EQ(j.size(), 2u);
-  EXPECT_EQ(j[1]["passes"][1]["variantCount"], 5);
+  const auto two = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(two.is_object());
+  EXPECT_EQ(two.begin().key(), "formatVersion");
+  EXPECT_EQ(two["formatVersion"], 1);
+  ASSERT_EQ(two["shaders"].size(), 2u);
+  EXPECT_EQ(two["shaders"][1]["passes"][1]["variantCount"], 5);
+  r = runPrism({"variants", "--json", kTutorial});
+  const auto one = nlohmann::json::parse(r.out);
+  ASSERT_EQ(one["shaders"].size(), 1u);
+  EXPECT_EQ(one["shaders"][0], two["shaders"][0]);
   r = runPrism({"variants", kTutorial, kTutorial});
   EXPECT_EQ(r.exitCode, 0);
   EXPECT_EQ(r.out.find("// Shader \"Custom/My First Lighting Shader\" (" + kTutorial + ")\n// Total snippets: 2\n"), 0u);
@@ -95,7 +129,7 @@ TEST(Cli, MaxVariantsRefusesLargePasses) {
 
 TEST(Cli, ListLimitCutsTheJsonVariantList) {
   const auto r = runPrism({"variants", "--json", "--list-limit", "2", kTutorial});
-  const auto j = nlohmann::json::parse(r.out);
+  const auto j = nlohmann::json::parse(r.out)["shaders"][0];
   EXPECT_EQ(j["passes"][1]["variantCount"], 5);
   EXPECT_EQ(j["passes"][1]["variants"].size(), 2u);
   EXPECT_EQ(j["passes"][1]["variantsTruncated"], true);
@@ -133,7 +167,9 @@ TEST(CliCompile, UsageErrors) {
       {{"compile", "-O3", kTutorial, "-o", "/tmp/x"}, "prism compile: --optimize is none, size or performance, got '3'"},
       {{"compile", "-j0", kTutorial, "-o", "/tmp/x"}, "prism compile: --jobs needs a whole number from 1 to 1024, got '0'"},
       {{"compile", "--emit", "glsl,wgsl", kTutorial, "-o", "/tmp/x"},
-       "prism compile: --emit takes glsl, msl and hlsl, got 'wgsl'"},
+       "prism compile: --emit takes glsl, glsl-vk, glsl-gl, msl and hlsl, got 'wgsl'"},
+      {{"compile", "--path-prefix-map", "/src", kTutorial, "-o", "/tmp/x"},
+       "prism compile: --path-prefix-map takes OLD=NEW with OLD not empty, got '/src'"},
       {{"compile", "--cache", "/tmp/c", "--no-cache", kTutorial, "-o", "/tmp/x"},
        "prism compile: --cache and --no-cache contradict"},
       {{"compile", "--color-space", "srgb", kTutorial, "-o", "/tmp/x"},
@@ -168,7 +204,10 @@ TEST(CliCompile, JsonStatsAndReflectOfManifestAndSpirv) {
   std::filesystem::remove_all(out);
   auto r = runPrism({"compile", "--no-cache", "--json", "-j", "2", kTutorial, "-o", out});
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  const auto stats = nlohmann::json::parse(r.out);
+  const auto out1 = nlohmann::json::parse(r.out);
+  EXPECT_EQ(out1["formatVersion"], 1);
+  ASSERT_EQ(out1["shaders"].size(), 1u);
+  const auto stats = out1["shaders"][0];
   EXPECT_EQ(stats["variants"], 7);
   EXPECT_EQ(stats["stagePrograms"], 14);
   EXPECT_EQ(stats["compiled"], stats["uniqueStagePrograms"]);
@@ -178,9 +217,34 @@ TEST(CliCompile, JsonStatsAndReflectOfManifestAndSpirv) {
   r = runPrism({"reflect", "--json", manifest});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto all = nlohmann::json::parse(r.out);
-  EXPECT_EQ(all.size(), stats["blobs"].get<size_t>());
-  const auto blob = nlohmann::json::parse(readFileOrEmpty(manifest))["passes"][0]["variants"][0]["vertex"];
-  r = runPrism({"reflect", out + "/blobs/" + blob.get<std::string>() + ".spv"});
+  EXPECT_EQ(all["formatVersion"], 1);
+  EXPECT_EQ(all["file"], manifest);
+  EXPECT_EQ(all["blobs"].size(), stats["blobs"].get<size_t>());
+  const auto variant = nlohmann::json::parse(readFileOrEmpty(manifest))["passes"][0]["variants"][0];
+  const auto blob = variant["vertex"];
+  // Each blob names its hash and the variants that use it.
+  bool found = false;
+  for (const auto& entry : all["blobs"]) {
+    if (entry["hash"] != blob) continue;
+    found = true;
+    EXPECT_EQ(entry["file"], "blobs/" + blob.get<std::string>() + ".spv");
+    EXPECT_EQ(entry["stage"], "vertex");
+    EXPECT_EQ(entry["entryPoint"], "MyVertexProgram");
+    EXPECT_NE(std::find(entry["usedBy"].begin(), entry["usedBy"].end(),
+                        nlohmann::json{{"pass", 0}, {"keywords", variant["keywords"]}}),
+              entry["usedBy"].end())
+        << entry["usedBy"];
+    EXPECT_TRUE(entry["reflection"].is_object());
+  }
+  EXPECT_TRUE(found);
+  const std::string spv = out + "/blobs/" + blob.get<std::string>() + ".spv";
+  r = runPrism({"reflect", "--json", spv});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto single = nlohmann::json::parse(r.out);
+  ASSERT_EQ(single["blobs"].size(), 1u);
+  EXPECT_EQ(single["blobs"][0]["hash"], blob);  // the SHA-256 of the file, as the manifest names it
+  EXPECT_EQ(single["blobs"][0]["usedBy"], nlohmann::json::array());
+  r = runPrism({"reflect", spv});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("(vertex, MyVertexProgram)"), std::string::npos);
   EXPECT_NE(r.out.find("uniform buffer $Global  set 0 binding 0"), std::string::npos);
@@ -215,9 +279,20 @@ TEST(CliRender, AMissingVariantIsAnErrorUnlessFallbackIsAllowed) {
   EXPECT_EQ(r.err, kSpotScene + ": error: shader 'Tests/Render/Directional and point only', pass 1 (ForwardAdd): no "
                                 "variant for SPOT (--allow-fallback would draw DIRECTIONAL)\n");
   EXPECT_FALSE(std::filesystem::exists(out));
+  // A failed render --json still prints its object, with the diagnostics.
+  r = runPrism({"render", kSpotScene, "-o", out, "--json"});
+  EXPECT_EQ(r.exitCode, 1);
+  const auto failed = nlohmann::json::parse(r.out);
+  EXPECT_EQ(failed["formatVersion"], 1);
+  EXPECT_EQ(failed["succeeded"], false);
+  ASSERT_EQ(failed["diagnostics"].size(), 1u);
+  EXPECT_EQ(failed["diagnostics"][0]["file"], kSpotScene);
+  EXPECT_FALSE(failed.contains("drawCalls"));
   r = runPrism({"render", kSpotScene, "-o", out, "--json", "--allow-fallback"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto stats = nlohmann::json::parse(r.out);
+  EXPECT_EQ(stats["formatVersion"], 1);
+  EXPECT_EQ(stats["succeeded"], true);
   EXPECT_EQ(stats["drawCalls"], 2);
   EXPECT_EQ(stats["fallbacks"], nlohmann::json::array({"shader 'Tests/Render/Directional and point only', pass 1 "
                                                        "(ForwardAdd): no variant for SPOT; drew DIRECTIONAL"}));
@@ -258,7 +333,9 @@ TEST(CliRender, FrameDebuggerWritesOneImagePerDrawAndTheDrawList) {
   const auto r = runPrism({"render", "examples/scenes/batching-two-lights.scene.json", "-o", dir + "/final.png",
                            "--frame-debug", dir});
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  const auto draws = nlohmann::json::parse(readFileOrEmpty(dir + "/draws.json"));
+  const auto list = nlohmann::json::parse(readFileOrEmpty(dir + "/draws.json"));
+  EXPECT_EQ(list["formatVersion"], 1);
+  const auto draws = list["draws"];
   ASSERT_EQ(draws.size(), 12u);
   EXPECT_EQ(draws[0]["lightMode"], "ForwardBase");
   EXPECT_EQ(draws[0]["blend"], "Off");
@@ -268,10 +345,45 @@ TEST(CliRender, FrameDebuggerWritesOneImagePerDrawAndTheDrawList) {
   EXPECT_EQ(draws[1]["blend"], "One One");
   EXPECT_EQ(draws[1]["zWrite"], "Off");
   EXPECT_EQ(draws[1]["light"], "Second Light");
-  for (size_t i = 0; i < 12; ++i) EXPECT_TRUE(std::filesystem::exists(dir + "/draw-" + std::to_string(i) + ".png"));
+  // The full state, the uniforms and the textures of each draw.
+  for (const auto& draw : draws) {
+    EXPECT_EQ(draw["zTest"], "LEqual");
+    EXPECT_EQ(draw["cull"], "Back");
+    EXPECT_EQ(draw["colorMask"], "RGBA");
+    EXPECT_TRUE(draw.contains("queue"));
+    EXPECT_TRUE(draw["uniforms"].is_object());
+    EXPECT_EQ(draw["uniforms"]["unity_ObjectToWorld"].size(), 16u) << draw["uniforms"];
+    EXPECT_TRUE(draw["textures"].is_object());
+  }
+  EXPECT_EQ(draws[1]["uniforms"]["_WorldSpaceLightPos0"].size(), 4u);
+  // Zero-padded, so that the files sort in draw order.
+  for (size_t i = 0; i < 12; ++i) {
+    const std::string name = std::string("draw-00") + (i < 10 ? "0" : "") + std::to_string(i) + ".png";
+    EXPECT_EQ(draws[i]["image"], name);
+    EXPECT_TRUE(std::filesystem::exists(dir + "/" + name)) << name;
+    const std::string changed = name.substr(0, name.size() - 4) + ".changed.png";
+    EXPECT_EQ(draws[i]["changedPixels"], changed);
+    EXPECT_TRUE(std::filesystem::exists(dir + "/" + changed)) << changed;
+  }
   // The last step is the finished frame; the first shows one object only.
-  EXPECT_EQ(readFileOrEmpty(dir + "/draw-11.png"), readFileOrEmpty(dir + "/final.png"));
-  EXPECT_NE(readFileOrEmpty(dir + "/draw-0.png"), readFileOrEmpty(dir + "/final.png"));
+  EXPECT_EQ(readFileOrEmpty(dir + "/draw-0011.png"), readFileOrEmpty(dir + "/final.png"));
+  EXPECT_NE(readFileOrEmpty(dir + "/draw-0000.png"), readFileOrEmpty(dir + "/final.png"));
+  // The first draw's changed pixels: its object in magenta over the dimmed target before it.
+  DiagnosticList diagnostics;
+  const auto changed = scene::loadPng(dir + "/draw-0000.changed.png", diagnostics);
+  const auto after = scene::loadPng(dir + "/draw-0000.png", diagnostics);
+  ASSERT_TRUE(changed && after);
+  size_t marked = 0, dimmed = 0;
+  for (int y = 0; y < changed->height; ++y)
+    for (int x = 0; x < changed->width; ++x) {
+      const scene::Vec4 c = changed->at(x, y), a = after->at(x, y);
+      const bool magenta = c.x > 0.55 && c.z > 0.55 && c.y < 0.45;
+      marked += magenta;
+      // An unmarked pixel is the target as it was, at a third: never brighter than after the draw.
+      if (!magenta && c.x <= a.x / 3 + 0.01 && c.y <= a.y / 3 + 0.01) ++dimmed;
+    }
+  EXPECT_GT(marked, 0u);
+  EXPECT_EQ(marked + dimmed, static_cast<size_t>(changed->width) * changed->height);
   std::filesystem::remove_all(dir);
 }
 
@@ -333,7 +445,7 @@ TEST(CliCompile, ACollectionStripsAndABadOneIsAnError) {
   ASSERT_EQ(runPrism({"collect", "examples/scenes/spotlight.scene.json", "-o", collection}).exitCode, 0);
   r = runPrism({"compile", kTutorialShader, "-o", dir, "--no-cache", "--collection", collection, "--json"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  const auto stats = nlohmann::json::parse(r.out);
+  const auto stats = nlohmann::json::parse(r.out)["shaders"][0];
   EXPECT_EQ(stats["variants"], 2);
   EXPECT_EQ(stats["strippedVariants"], 5);
   std::ifstream in(dir + "/My First Lighting Shader.manifest.json");
@@ -377,7 +489,7 @@ TEST(CliCompile, AShaderTooLargeToExpandCompilesFromItsCollection) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   r = runPrism({"compile", shader, "-o", dir, "--no-cache", "--collection", collection, "--json"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  const auto stats = nlohmann::json::parse(r.out);
+  const auto stats = nlohmann::json::parse(r.out)["shaders"][0];
   EXPECT_EQ(stats["variants"], 3);
   EXPECT_EQ(stats["strippedVariants"], 262144 + 5 - 3);
   r = runPrism({"render", "tests/fixtures/collections/huge.scene.json", "--manifest", dir, "-o", dir + "/huge.png"});
@@ -405,12 +517,46 @@ TEST(Cli, DevicesAndFoldersAsInputsAreRefusedWithTheReason) {
       {{"variants", "--shortcuts", "/dev/zero", std::string(sourceDir()) + "/" + kTutorial},
        "/dev/zero: error: is not a regular file"},
       {{"reflect", std::string(sourceDir()) + "/examples"}, std::string(sourceDir()) + "/examples: error: is a directory"},
+      {{"variants", std::string(sourceDir()) + "/examples"}, std::string(sourceDir()) + "/examples: error: is a directory"},
+      {{"compile", "--no-cache", std::string(sourceDir()) + "/examples", "-o", "/tmp/prism-never"},
+       std::string(sourceDir()) + "/examples: error: is a directory"},
+      {{"render", std::string(sourceDir()) + "/examples", "-o", "/tmp/prism-never.png"},
+       std::string(sourceDir()) + "/examples: error: is a directory"},
+      {{"compile", "--no-cache", "no/such.shader", "-o", "/tmp/prism-never"},
+       "no/such.shader: error: cannot open file: No such file or directory"},
   };
   for (const Case& c : cases) {
     const auto r = runPrism(c.args);
     EXPECT_EQ(r.exitCode, 1) << c.args[0] << " " << c.args[1];
     EXPECT_NE(r.err.find(c.error), std::string::npos) << r.err;
   }
+}
+
+// `-o -` writes the one output file to standard output; where the output is a
+// folder it is a usage error, not a folder named "-".
+TEST(Cli, DashAsOutputIsStandardOutput) {
+  TempDir dir;
+  const std::string scene = "examples/scenes/spotlight.scene.json";
+  const std::string file = dir.str() + "/spot.collection.json";
+  ASSERT_EQ(runPrism({"collect", scene, "-o", file}).exitCode, 0);
+  auto r = runPrism({"collect", scene, "-o", "-"});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.out, readFileOrEmpty(file));
+  EXPECT_FALSE(std::filesystem::exists(std::string(sourceDir()) + "/-"));
+
+  const std::string out = dir.str() + "/out";
+  ASSERT_EQ(runPrism({"compile", "--no-cache", kTutorial, "-o", out}).exitCode, 0);
+  const std::string manifest = out + "/My First Lighting Shader.manifest.json";
+  ASSERT_EQ(runPrism({"embed", manifest, "-o", dir.str() + "/s.cpp", "--function", "f"}).exitCode, 0);
+  r = runPrism({"embed", manifest, "-o", "-", "--function", "f"});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.out, readFileOrEmpty(dir.str() + "/s.cpp"));
+
+  r = runPrism({"compile", kTutorial, "-o", "-"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.err.substr(0, r.err.find('\n')),
+            "prism compile: -o - is not possible: compile writes a folder (a manifest and its blobs)");
+  EXPECT_FALSE(std::filesystem::exists(std::string(sourceDir()) + "/-"));
 }
 
 // A full disk is an error naming the reason, not a silent exit 0.

@@ -269,7 +269,10 @@ TEST(ValidationLayer, AnErrorStillFailsTheRender) {
   const auto r = runPrism({"render", "tests/fixtures/render/validation-error.scene.json", "-o", out, "--json"});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_FALSE(fs::exists(out));
-  EXPECT_EQ(r.out, "");
+  const nlohmann::json failed = nlohmann::json::parse(r.out);
+  EXPECT_EQ(failed["succeeded"], false);
+  ASSERT_FALSE(failed["diagnostics"].empty());
+  EXPECT_EQ(failed["diagnostics"][0]["severity"], "error");
   EXPECT_EQ(r.err.rfind("tests/fixtures/render/validation-error.scene.json: error: Vulkan validation: error: ", 0), 0u)
       << r.err;
   EXPECT_NE(r.err.find("VK_IMAGE_VIEW_TYPE_3D"), std::string::npos) << r.err;

@@ -104,7 +104,7 @@ TEST(Png, Diagnostics) {
   {
     DiagnosticList diagnostics;
     EXPECT_FALSE(scene::loadPng(fixture("no-such.png"), diagnostics));
-    EXPECT_EQ(formatted(diagnostics), std::vector<std::string>{fixture("no-such.png") + ": error: cannot open file"});
+    EXPECT_EQ(formatted(diagnostics), std::vector<std::string>{fixture("no-such.png") + ": error: cannot open file: No such file or directory"});
   }
   {
     DiagnosticList diagnostics;

@@ -39,7 +39,7 @@ TEST(ReadFile, ReadsARegularFileWhole) {
 
 TEST(ReadFile, RefusesWhatIsNotARegularFile) {
   test::TempDir dir;
-  EXPECT_EQ(readError(dir.str() + "/missing.scene.json"), "cannot open file");
+  EXPECT_EQ(readError(dir.str() + "/missing.scene.json"), "cannot open file: No such file or directory");
   EXPECT_EQ(readError(dir.str()), "is a directory");
   EXPECT_EQ(readError("/dev/zero"), "is not a regular file");
   // A symbolic link is followed to what it names.

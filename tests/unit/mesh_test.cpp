@@ -319,7 +319,7 @@ TEST(Obj, FileProblems) {
   {
     DiagnosticList diagnostics;
     EXPECT_FALSE(scene::loadObj(fixture("no-such.obj"), diagnostics));
-    EXPECT_EQ(formatted(diagnostics), std::vector<std::string>{fixture("no-such.obj") + ": error: cannot open file"});
+    EXPECT_EQ(formatted(diagnostics), std::vector<std::string>{fixture("no-such.obj") + ": error: cannot open file: No such file or directory"});
   }
   {
     DiagnosticList diagnostics;

@@ -210,7 +210,7 @@ TEST(CliProfiles, DefinesChangeTheResultAndTheCacheKey) {
     args.insert(args.end(), extra.begin(), extra.end());
     const auto r = runPrism(args);
     EXPECT_EQ(r.exitCode, 0) << r.err;
-    const auto stats = nlohmann::json::parse(r.out);
+    const auto stats = nlohmann::json::parse(r.out)["shaders"][0];
     const auto manifest = nlohmann::json::parse(readFileOrEmpty(dir.str() + "/" + out + "/defines.manifest.json"));
     return std::make_pair(stats, manifest["passes"][0]["variants"][0]["fragment"].get<std::string>());
   };
@@ -256,7 +256,7 @@ TEST(UnityCorpus, TheTutorialCompilesAgainstUnitysOwnIncludes) {
                              "--depfile", depfile, "examples/tutorial/My First Lighting Shader.shader", "-o", out.str()});
     ASSERT_EQ(r.exitCode, 0) << version << ":\n" << r.err;
     EXPECT_EQ(r.err.find("error"), std::string::npos) << r.err;
-    EXPECT_EQ(nlohmann::json::parse(r.out)["variants"], 7) << version;
+    EXPECT_EQ(nlohmann::json::parse(r.out)["shaders"][0]["variants"], 7) << version;
     // Unity's includes were read, not the bundled library's (-I comes first).
     const std::string read = readFileOrEmpty(depfile);
     EXPECT_NE(read.find(std::filesystem::canonical(includes).string() + "/UnityPBSLighting.cginc"), std::string::npos) << read;
@@ -292,7 +292,7 @@ std::vector<std::string> countedSets(const std::vector<std::string>& extra) {
   args.push_back("tests/fixtures/compile/conditional-pragmas.shader");
   const auto r = runPrism(args);
   EXPECT_EQ(r.exitCode, 0) << r.err;
-  const nlohmann::json report = nlohmann::json::parse(r.out);
+  const nlohmann::json report = nlohmann::json::parse(r.out)["shaders"][0];
   std::vector<std::string> sets;
   for (const auto& set : report["passes"][0]["keywordSets"]) sets.push_back(set["options"].back());
   return sets;
@@ -311,7 +311,7 @@ TEST(PragmaConditions, PragmasInsideConditionalsFollowTheProfileAndDefines) {
   const auto r = runPrism({"compile", "--no-cache", "--json", "-DEXTRA_FOG", "tests/fixtures/compile/conditional-pragmas.shader",
                            "-o", out.str()});
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_EQ(nlohmann::json::parse(r.out)["variants"], 4 * 2 * 2 * 2);
+  EXPECT_EQ(nlohmann::json::parse(r.out)["shaders"][0]["variants"], 4 * 2 * 2 * 2);
 }
 
 }  // namespace

@@ -112,6 +112,7 @@ std::string reportHtml(const ValidationReport& r) {
 
 std::string reportJson(const ValidationReport& r) {
   nlohmann::ordered_json j;
+  j["formatVersion"] = 1;  // as every --json output of prism (docs/JSON.md)
   j["passed"] = r.passed();
   j["thresholdSteps"] = r.thresholdSteps;
   nlohmann::ordered_json cases = nlohmann::ordered_json::array();

@@ -11,7 +11,8 @@ std::optional<ExpandedShader> parseAndExpand(const std::string& path, const Comp
                                              SourceFileCache& files, DiagnosticList& diagnostics) {
   std::shared_ptr<const std::string> text = files.read(path);
   if (!text) {
-    diagnostics.error({path, 0, 0}, "cannot open file");
+    const std::string why = files.whyUnreadable(path);
+    diagnostics.error({path, 0, 0}, why.empty() ? "cannot open file" : why);
     return std::nullopt;
   }
   auto shader = shaderlab::parseShaderLab(*text, path, diagnostics);

@@ -29,14 +29,19 @@ struct IncludeResolver {
 
 class SourceFileCache {
  public:
-  // The file's text, or null when it cannot be read.
+  // The file's text, or null when it cannot be read (readSourceFile's rules:
+  // regular files only, with the system's reason).
   std::shared_ptr<const std::string> read(const std::string& path);
+  // Why read(path) gave null: "cannot open file: No such file or directory",
+  // "is a directory", ...; empty when it did not.
+  std::string whyUnreadable(const std::string& path) const;
   // Every file read so far, for dependency files.
   std::set<std::string> filesRead() const;
 
  private:
   mutable std::mutex mutex_;
   std::map<std::string, std::shared_ptr<const std::string>> files_;
+  std::map<std::string, std::string> problems_;
 };
 
 }  // namespace prism

@@ -15,8 +15,8 @@ namespace prism {
 // Larger inputs than any shader, scene, mesh, image or manifest Prism reads.
 constexpr std::uintmax_t kDefaultReadLimit = std::uintmax_t{1} << 30;
 
-// The whole file, or nullopt with an error at `path`: "cannot open file"
-// (with the system's reason), "is a directory", "is not a regular file", or
+// The whole file, or nullopt with an error at `path`: "cannot open file: "
+// and the system's reason ("No such file or directory"), "is a directory", "is not a regular file", or
 // "is larger than the limit of N bytes".
 std::optional<std::string> readSourceFile(const std::string& path, DiagnosticList& diagnostics,
                                           std::uintmax_t limit = kDefaultReadLimit);

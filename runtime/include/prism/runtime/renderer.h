@@ -49,7 +49,16 @@ struct DrawInfo {
   bool exactVariant = true;
   std::string blend;  // "Off" or "SrcFactor DstFactor"
   bool zWrite = true;
+  std::string zTest;      // "LEqual", ...
+  std::string cull;       // "Back", "Front", "Off"
+  std::string colorMask;  // "RGBA", "0", ...
+  std::string queue;      // the pass's Queue tag as written; empty without one
   std::string light;  // the pixel light's name, if any
+  // What the draw set: every uniform by name (matrices as 16 numbers, column
+  // by column) and every texture, as "file PATH", "default white",
+  // "light cookie LIGHT", ...
+  std::map<std::string, std::vector<double>> uniforms;
+  std::map<std::string, std::string> textures;
 };
 
 struct VariantUse {

@@ -144,4 +144,9 @@ class Context {
   std::recursive_mutex submitMutex_;
 };
 
+// For `prism --version`: "Vulkan headers 1.3.239", "Vulkan loader 1.3.239"
+// (the one found at run time) and "Vulkan driver NAME: INFO (device)" for each
+// device, or a line saying why there is none. Never throws.
+std::vector<std::string> vulkanVersions();
+
 }  // namespace prism::vk

@@ -1,0 +1,28 @@
+#include "frame_debug.h"
+
+#include <algorithm>
+
+namespace prism::cli {
+
+std::string drawImageName(size_t draw, size_t drawCount, const std::string& suffix) {
+  std::string number = std::to_string(draw);
+  const size_t width = std::max<size_t>(4, std::to_string(drawCount ? drawCount - 1 : 0).size());
+  if (number.size() < width) number.insert(0, width - number.size(), '0');
+  return "draw-" + number + (suffix.empty() ? "" : "." + suffix) + ".png";
+}
+
+scene::Image highlightChangedPixels(const scene::Image& before, const scene::Image& after) {
+  scene::Image out = after;
+  if (before.width != after.width || before.height != after.height) return out;
+  for (size_t i = 0; i + 3 < out.pixels.size(); i += 4) {
+    const bool changed = !std::equal(&before.pixels[i], &before.pixels[i] + 4, &after.pixels[i]);
+    for (int c = 0; c < 3; ++c) {
+      const float magenta = c == 1 ? 0.0f : 1.0f;
+      out.pixels[i + c] = changed ? 0.6f * magenta + 0.4f * after.pixels[i + c] : before.pixels[i + c] / 3;
+    }
+    out.pixels[i + 3] = 1;
+  }
+  return out;
+}
+
+}  // namespace prism::cli
