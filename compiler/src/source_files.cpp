@@ -38,8 +38,9 @@ std::shared_ptr<const std::string> SourceFileCache::read(const std::string& path
   }
   DiagnosticList problems;
   std::shared_ptr<const std::string> text;
+  // Without a byte-order mark, which glslang's preprocessor would take for text.
   if (std::optional<std::string> content = readSourceFile(path, problems))
-    text = std::make_shared<const std::string>(std::move(*content));
+    text = std::make_shared<const std::string>(withoutByteOrderMark(*content));
   std::lock_guard<std::mutex> lock(mutex_);
   if (!text && !problems.empty()) problems_.emplace(path, problems.items().front().message);
   return files_.emplace(path, text).first->second;
