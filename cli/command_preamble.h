@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "command_line.h"
 #include "diagnostics_output.h"
 #include "prism/compiler/compile_options.h"
@@ -53,6 +55,14 @@ struct CommandSpec {
   "  --color WHEN                 colour diagnostics: auto (default: on a terminal, unless NO_COLOR\n" \
   "                               is set), always or never\n"
 
+// Every --json output is one JSON object whose first member is
+// "formatVersion" (docs/JSON.md documents each, field by field); the version
+// changes when a field changes meaning or goes away.
+constexpr int kJsonFormatVersion = 1;
+
+// {"formatVersion": kJsonFormatVersion}, to add a command's fields to.
+nlohmann::ordered_json jsonOutput();
+
 struct CommandArguments {
   std::string command;
   ParsedArguments parsed;             // the command's own options and the positional arguments
@@ -72,7 +82,13 @@ struct CommandArguments {
   bool failed(const DiagnosticList& diagnostics) const;
   // -w drops warnings (and their notes), -Werror makes them errors.
   DiagnosticList withWarningOptions(const DiagnosticList& diagnostics) const;
+  // Whether the output is `-o -`: standard output.
+  bool outputIsStdout() const { return output && *output == "-"; }
 };
+
+// `content` to `path` (atomically), or to standard output when `path` is "-";
+// false, with an error at `path`, when it cannot be written.
+bool writeOutput(const std::string& path, const std::string& content, DiagnosticList& diagnostics);
 
 struct CommandStart {
   std::optional<int> exitNow;  // set when --help was shown (0) or the usage is wrong (2)
