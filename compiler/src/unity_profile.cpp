@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "prism/manifest/content_hash.h"
+#include "prism/variants/table_lines.h"
 
 namespace prism {
 namespace {
@@ -131,16 +132,7 @@ std::vector<std::pair<std::string, std::string>> UnityProfile::macrosFor(int tie
 bool UnityProfileTable::load(std::string_view text, const std::string& file, DiagnosticList& diagnostics) {
   ProfileReader reader{file, diagnostics, {}, 0, true};
   reader.profile.file = file;
-  int number = 0;
-  size_t pos = 0;
-  while (pos <= text.size()) {
-    const size_t end = std::min(text.find('\n', pos), text.size());
-    std::string_view line = text.substr(pos, end - pos);
-    pos = end + 1;
-    ++number;
-    if (const size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
-    reader.readLine(line, number);
-  }
+  variants::forEachTableLine(text, [&](std::string_view line, int number) { reader.readLine(line, number); });
   if (!reader.versionLine && reader.ok) reader.error(1, 0, "no 'version:' line: a profile names the Unity version it describes");
   if (!reader.ok) return false;
   auto existing = std::find_if(profiles_.begin(), profiles_.end(),

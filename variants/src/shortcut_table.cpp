@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "prism/variants/keyword_declaration.h"
+#include "prism/variants/table_lines.h"
 
 namespace prism::variants {
 namespace {
@@ -103,20 +104,13 @@ bool parseShortcutLine(const std::vector<Word>& words, SourceLocation at, Shortc
 
 bool ShortcutTable::load(std::string_view text, const std::string& file, DiagnosticList& diagnostics) {
   bool ok = true;
-  int lineNumber = 0;
-  size_t pos = 0;
-  while (pos <= text.size()) {
-    const size_t end = std::min(text.find('\n', pos), text.size());
-    std::string_view line = text.substr(pos, end - pos);
-    pos = end + 1;
-    ++lineNumber;
-    if (const size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+  forEachTableLine(text, [&](std::string_view line, int lineNumber) {
     const std::vector<Word> words = splitWords(line);
-    if (words.empty()) continue;
+    if (words.empty()) return;
     Shortcut shortcut;
     if (!parseShortcutLine(words, {file, lineNumber, 0}, shortcut, diagnostics)) {
       ok = false;
-      continue;
+      return;
     }
     auto existing = std::find_if(shortcuts_.begin(), shortcuts_.end(),
                                  [&](const Shortcut& s) { return s.name == shortcut.name; });
@@ -124,7 +118,7 @@ bool ShortcutTable::load(std::string_view text, const std::string& file, Diagnos
       *existing = std::move(shortcut);
     else
       shortcuts_.push_back(std::move(shortcut));
-  }
+  });
   return ok;
 }
 
