@@ -62,3 +62,10 @@ tier2: UNITY_HARDWARE_TIER2 1
 tier2: UNITY_PBS_USE_BRDF2 1
 tier3: UNITY_HARDWARE_TIER3 1
 tier3: UNITY_PBS_USE_BRDF1 1
+
+# 2022.3's multi_compile_fwdbase has LIGHTPROBE_SH, which its UnityCG.cginc
+# requires for UNITY_SHOULD_SAMPLE_SH (the ambient of surface shaders and
+# UnityGlobalIllumination); the renderer turns it on for objects without
+# lightmaps. Its SHADOWS_SHADOWMASK and LIGHTMAP_SHADOW_MIXING (baked shadows)
+# are left out: Prism draws no shadows.
+shortcut: multi_compile_fwdbase: DIRECTIONAL | _ LIGHTMAP_ON | _ DIRLIGHTMAP_COMBINED | _ DYNAMICLIGHTMAP_ON | _ SHADOWS_SCREEN | _ LIGHTPROBE_SH | _ VERTEXLIGHT_ON ; nolightmap=LIGHTMAP_ON nodirlightmap=DIRLIGHTMAP_COMBINED nodynlightmap=DYNAMICLIGHTMAP_ON noshadow=SHADOWS_SCREEN novertexlight=VERTEXLIGHT_ON

@@ -39,8 +39,12 @@ define: UNITY_SPECCUBE_BLENDING 1
 define: UNITY_ENABLE_REFLECTION_BUFFERS 1
 
 # Unity 5.4 includes HLSLSupport.cginc and UnityShaderVariables.cginc into every
-# CGPROGRAM too, but its include files include what they use: no cginclude
-# lines, so that shaders built on the bundled library compile as they always did.
+# CGPROGRAM first. HLSLSupport.cginc (types and macros only) is included here,
+# as code like SpeedTreeBillboardCommon.cginc relies on it (`fixed` before any
+# include); UnityShaderVariables.cginc is not, so that a program's $Global
+# block holds only what it declares, and 5.4's include files include it where
+# they use it.
+cginclude: HLSLSupport.cginc
 
 # The Standard shader's BRDF per graphics tier, as Unity's defaults choose it.
 tier1: UNITY_PBS_USE_BRDF3 1

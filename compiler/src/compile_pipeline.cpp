@@ -118,14 +118,14 @@ std::optional<CompiledShader> finishShader(PreparedShader& prepared, const pipel
     out.stats.seconds = secondsSince(prepared.start);
     return out;
   }
-  const std::vector<LinkedPass> linked =
+  const LinkedStages linked =
       linkStages({*prepared.shader, prepared.jobs, prepared.deduped, compiled}, options, diagnostics);
   if (diagnostics.hasErrors()) return std::nullopt;
 
-  const std::map<std::string, CompileCache::Entry> blobs = collectBlobs(compiled);
+  const std::map<std::string, CompileCache::Entry> blobs = collectBlobs(compiled, linked);
   keepSource(*prepared.shader, out);
-  out.manifest =
-      assembleManifest({prepared.path, options, *out.ast, out.passes, prepared.shader->programs, linked, blobs});
+  out.manifest = assembleManifest(
+      {prepared.path, options, *out.ast, out.passes, prepared.shader->programs, linked.passes, blobs});
 
   out.extraFiles = emitSources(blobs, options.emit, {prepared.path, 0, 0}, diagnostics);
   if (diagnostics.hasErrors()) return std::nullopt;
@@ -134,7 +134,7 @@ std::optional<CompiledShader> finishShader(PreparedShader& prepared, const pipel
     out.blobs[hash] = blob.spirv;
     out.stats.bytes += blob.spirv.size() * 4;
   }
-  for (const LinkedPass& pass : linked) out.stats.variants += pass.variants.size();
+  for (const LinkedPass& pass : linked.passes) out.stats.variants += pass.variants.size();
   out.stats.blobs = out.blobs.size();
   out.dependencies = buildInputs(prepared.files, options);
   out.stats.seconds = secondsSince(prepared.start);

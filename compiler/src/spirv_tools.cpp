@@ -3,6 +3,8 @@
 #include <spirv-tools/libspirv.hpp>
 #include <spirv-tools/optimizer.hpp>
 
+#include <unordered_set>
+
 namespace prism {
 namespace {
 
@@ -32,6 +34,20 @@ std::optional<std::vector<uint32_t>> run(spvtools::Optimizer& optimizer, const s
     return std::nullopt;
   }
   return out;
+}
+
+// Every BuiltIn a module decorates a variable or a block member with.
+std::unordered_set<uint32_t> builtInsOf(const std::vector<uint32_t>& spirv) {
+  constexpr uint32_t kOpDecorate = 71, kOpMemberDecorate = 72, kDecorationBuiltIn = 11;
+  std::unordered_set<uint32_t> found;
+  for (size_t at = 5; at < spirv.size();) {
+    const uint32_t words = spirv[at] >> 16, opcode = spirv[at] & 0xffff;
+    if (words == 0 || at + words > spirv.size()) break;
+    if (opcode == kOpDecorate && words >= 4 && spirv[at + 2] == kDecorationBuiltIn) found.insert(spirv[at + 3]);
+    if (opcode == kOpMemberDecorate && words >= 5 && spirv[at + 3] == kDecorationBuiltIn) found.insert(spirv[at + 4]);
+    at += words;
+  }
+  return found;
 }
 
 }  // namespace
@@ -67,6 +83,20 @@ std::optional<std::vector<uint32_t>> stripSpirv(const std::vector<uint32_t>& spi
   optimizer.RegisterPass(spvtools::CreateStripReflectInfoPass());
   if (stripDebugInfo) optimizer.RegisterPass(spvtools::CreateStripDebugInfoPass());
   return run(optimizer, spirv, "SPIR-V stripping", where, diagnostics);
+}
+
+std::optional<std::vector<uint32_t>> dropUnconsumedOutputs(const std::vector<uint32_t>& vertex,
+                                                           const std::set<uint32_t>& consumed,
+                                                           const SourceLocation& where, DiagnosticList& diagnostics) {
+  // The passes keep pointers to these sets until the optimizer has run.
+  std::unordered_set<uint32_t> liveLocations(consumed.begin(), consumed.end());
+  std::unordered_set<uint32_t> liveBuiltIns = builtInsOf(vertex);
+  spvtools::Optimizer optimizer(kTarget);
+  optimizer.RegisterPass(spvtools::CreateEliminateDeadOutputStoresPass(&liveLocations, &liveBuiltIns))
+      .RegisterPass(spvtools::CreateAggressiveDCEPass())
+      .RegisterPass(spvtools::CreateRemoveUnusedInterfaceVariablesPass())
+      .RegisterPass(spvtools::CreateDeadVariableEliminationPass());
+  return run(optimizer, vertex, "Removing unconsumed vertex outputs", where, diagnostics);
 }
 
 bool validateSpirv(const std::vector<uint32_t>& spirv, const SourceLocation& where, DiagnosticList& diagnostics) {

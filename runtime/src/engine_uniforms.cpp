@@ -146,6 +146,7 @@ const std::vector<EngineUniform> kTable = {
     {"unity_ProbeVolumeWorldToObject", "light probe proxy volume", "identity"},
     {"unity_ProbeVolumeSizeInv", "light probe proxy volume", "0"},
     {"unity_ProbeVolumeMin", "light probe proxy volume", "0"},
+    {"unity_ProbeVolumeSH", "light probe proxy volume (3D texture)", "black: with unity_ProbeVolumeParams.x = 0 no shader reads it"},
 };
 
 std::string baseName(const char* tableName) {
@@ -506,7 +507,7 @@ std::vector<UnknownUniform> completeEngineUniforms(const scene::Scene& s, const 
       draw.textures[name] = {TextureSource::Kind::ReflectionProbe, "", 0, false};
     else if (name == "_ShadowMapTexture" || name == "unity_ShadowMask")
       draw.textures[name] = {TextureSource::Kind::Default, "white", 0, false};
-    else if (name.rfind("unity_Lightmap", 0) == 0 || name.rfind("unity_Dynamic", 0) == 0)
+    else if (name.rfind("unity_Lightmap", 0) == 0 || name.rfind("unity_Dynamic", 0) == 0 || name == "unity_ProbeVolumeSH")
       draw.textures[name] = {TextureSource::Kind::Default, "black", 0, false};
     else if (name != "_LightTexture0" && name != "_LightTextureB0" && read.count(name))
       unknown.push_back({name, true});

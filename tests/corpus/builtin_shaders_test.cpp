@@ -143,8 +143,8 @@ TEST(BuiltinShaders54, StandardAndStandardSpecularCompileFromACollection) {
                 extra + "StandardSpecular.shader", "-o", out.str()});
   ASSERT_EQ(result.exitCode, 0) << firstError(result);
   // Every variant the collection names for each of the nine passes, nothing else.
-  EXPECT_NE(result.out.find("Standard.shader: 29 variants (210963 stripped)"), std::string::npos) << result.out;
-  EXPECT_NE(result.out.find("StandardSpecular.shader: 29 variants (210963 stripped)"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("Standard.shader: 29 variants (180243 stripped)"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("StandardSpecular.shader: 29 variants (180243 stripped)"), std::string::npos) << result.out;
 }
 
 // A collection naming, for every pass of `file`, its first variant (fewest keywords) and its last
@@ -209,14 +209,8 @@ TEST(BuiltinShaders54, The59SurfaceShadersGenerateAndCompile) {
         ++withGeneratedPasses;
   }
   EXPECT_EQ(c.surface.size(), 59u);
-  // The one known failure is not in a generated pass: SpeedTreeBillboard's own `Vertex` pass includes
-  // SpeedTreeBillboardCommon.cginc, which declares `fixed _Cutoff` before anything includes
-  // HLSLSupport.cginc (Unity's compiler includes it first in every program; the 5.4 profile does not).
-  const std::string known = "  DefaultResourcesExtra/Nature/SpeedTreeBillboard.shader: " + folder +
-                            "/CGIncludes/SpeedTreeBillboardCommon.cginc:5:1: error: 'declaration': Expected\n";
-  EXPECT_EQ(compiled, 58u) << compiled << " of " << c.surface.size() << " compiled; the others, with their first error:\n"
+  EXPECT_EQ(compiled, 59u) << compiled << " of " << c.surface.size() << " compiled; the others, with their first error:\n"
                            << failures;
-  EXPECT_EQ(failures, known);
   EXPECT_EQ(withGeneratedPasses, compiled);
 }
 

@@ -85,7 +85,7 @@ std::vector<pipeline::LinkedPass> linkInOrder(const pipeline::ExpandedShader& sh
   const auto preprocessed = preprocessStages({shader, jobs, path, o.includes, 2}, files, diagnostics);
   const DedupedPrograms deduped = dedupePrograms(shader, jobs, preprocessed, o);
   const CompiledPrograms compiled = compilePrograms({shader, jobs, preprocessed, deduped, 2}, o, files, diagnostics);
-  return linkStages({shader, jobs, deduped, compiled}, o, diagnostics);
+  return linkStages({shader, jobs, deduped, compiled}, o, diagnostics).passes;
 }
 
 // The fragment-only fixture, parsed and expanded, and its stage jobs.
@@ -126,6 +126,34 @@ TEST(CompileSteps, StagesArePairedByKeyNotByJobOrder) {
   // The fragment-only keyword shares the vertex program and changes the fragment one.
   EXPECT_EQ(inOrder[0].variants[0].vertexBlob, inOrder[0].variants[1].vertexBlob);
   EXPECT_NE(inOrder[0].variants[0].fragmentBlob, inOrder[0].variants[1].fragmentBlob);
+}
+
+TEST(CompileSteps, AVertexOutputTheFragmentStageDoesNotReadIsDropped) {
+  TempDir out;
+  const auto compiled = test::runPrism(
+      {"compile", "--no-cache", source("tests/fixtures/compile/fragment-reads-output-by-keyword.shader"), "-o", out.str()});
+  ASSERT_EQ(compiled.exitCode, 0) << compiled.err;
+  const nlohmann::json manifest =
+      nlohmann::json::parse(test::readFileOrEmpty(out.str() + "/fragment-reads-output-by-keyword.manifest.json"));
+  const nlohmann::json& variants = manifest["passes"][0]["variants"];
+  ASSERT_EQ(variants.size(), 2u);
+  ASSERT_EQ(variants[0]["keywords"], nlohmann::json::array());
+  ASSERT_EQ(variants[1]["keywords"], nlohmann::json::array({"READ_EXTRA"}));
+  auto outputs = [&](const nlohmann::json& variant) {
+    std::vector<std::string> names;
+    for (const nlohmann::json& o : manifest["blobs"][variant["vertex"].get<std::string>()]["reflection"]["outputs"])
+      names.push_back(o["name"].get<std::string>() + "@" + std::to_string(o["location"].get<int>()));
+    return names;
+  };
+  // The shared vertex program became two blobs: one without `extra`, one with it.
+  EXPECT_NE(variants[0]["vertex"], variants[1]["vertex"]);
+  EXPECT_EQ(outputs(variants[0]), std::vector<std::string>{});
+  EXPECT_EQ(outputs(variants[1]), std::vector<std::string>{"@entryPointOutput.extra@0"});
+  // Only blobs some variant uses are written: the untrimmed program is READ_EXTRA's.
+  EXPECT_EQ(manifest["blobs"].size(), 4u);
+  size_t files = 0;
+  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(out.str() + "/blobs")) ++files;
+  EXPECT_EQ(files, 4u);
 }
 
 TEST(CompileSteps, JobsAreOnePerVariantAndStageWithTheStageKeywords) {

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "prism/runtime/engine_uniforms.h"
@@ -248,20 +249,51 @@ TEST(EngineUniforms, AnUnknownUniformIsOneWarningPerShaderAsData) {
   }
 }
 
-TEST(ValidationLayer, APerformanceWarningIsAWarningListedInTheStatistics) {
+TEST(ValidationLayer, AVertexOutputNoFragmentStageReadsIsDroppedAndWarnsOfNothing) {
   const std::string out = (fs::temp_directory_path() / ("prism-unconsumed-" + std::to_string(getpid()) + ".png")).string();
   const auto r = runPrism({"render", "tests/fixtures/render/unconsumed-vertex-output.scene.json", "-o", out, "--json"});
   EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_TRUE(fs::exists(out));
   fs::remove(out);
-  EXPECT_EQ(r.err.rfind("tests/fixtures/render/unconsumed-vertex-output.scene.json: warning: Vulkan validation: warning: ", 0),
-            0u)
-      << r.err;
+  EXPECT_EQ(r.err, "");
+  const nlohmann::json stats = nlohmann::json::parse(r.out);
+  EXPECT_EQ(stats["validationMessages"], nlohmann::json::array());
+  EXPECT_EQ(stats["warnings"], nlohmann::json::array());
+}
+
+// A manifest Prism's linker does not write (another tool's, or one edited by
+// hand) may pair a vertex stage with a fragment stage that ignores one of its
+// outputs: the layer's performance warning is a warning in the statistics.
+TEST(ValidationLayer, APerformanceWarningIsAWarningListedInTheStatistics) {
+  const fs::path dir = fs::temp_directory_path() / ("prism-unconsumed-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  for (const char* shader : {"unconsumed", "consumed"}) {
+    const auto c = runPrism({"compile", "--no-cache", std::string("tests/fixtures/render/") + shader + "-vertex-output.shader",
+                             "-o", dir.string()});
+    ASSERT_EQ(c.exitCode, 0) << c.err;
+  }
+  const fs::path manifestPath = dir / "unconsumed-vertex-output.manifest.json";
+  nlohmann::json manifest = nlohmann::json::parse(readFileOrEmpty(manifestPath.string()));
+  const nlohmann::json consumed = nlohmann::json::parse(readFileOrEmpty((dir / "consumed-vertex-output.manifest.json").string()));
+  const std::string vertex = consumed["passes"][0]["variants"][0]["vertex"];
+  manifest["passes"][0]["variants"][0]["vertex"] = vertex;
+  manifest["blobs"][vertex] = consumed["blobs"][vertex];
+  std::ofstream(manifestPath) << manifest.dump(2);
+  fs::remove(dir / "consumed-vertex-output.manifest.json");
+  std::ofstream(dir / "scene.json")
+      << R"({"image": {"width": 32, "height": 32}, "camera": {"position": [0, 0, -3]},
+            "objects": [{"mesh": "sphere", "material": {"shader": "unconsumed-vertex-output.shader"}}]})";
+  const std::string out = (dir / "out.png").string();
+  const auto r = runPrism({"render", (dir / "scene.json").string(), "--manifest", dir.string(), "-o", out, "--json"});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out));
+  EXPECT_EQ(r.err.rfind((dir / "scene.json").string() + ": warning: Vulkan validation: warning: ", 0), 0u) << r.err;
   EXPECT_NE(r.err.find("UNASSIGNED-CoreValidation-Shader-OutputNotConsumed"), std::string::npos) << r.err;
   const nlohmann::json stats = nlohmann::json::parse(r.out);
   EXPECT_EQ(stats["validationMessages"], nlohmann::json::array());
   ASSERT_EQ(stats["warnings"].size(), 1u);
   EXPECT_NE(stats["warnings"][0].get<std::string>().find("OutputNotConsumed"), std::string::npos);
+  fs::remove_all(dir);
 }
 
 TEST(ValidationLayer, AnErrorStillFailsTheRender) {

@@ -41,6 +41,19 @@ TEST(ShortcutTable, UserFilesAddAndReplace) {
   EXPECT_EQ(mine->location.line, 3);
 }
 
+TEST(ShortcutTable, ARequirementLeavesOutTheCombinationsWithoutItsAlternatives) {
+  ShortcutTable table;
+  DiagnosticList diagnostics;
+  ASSERT_TRUE(table.load("lights: SUN LAMP SPOT | _ CUBE DEPTH ; off=DEPTH ; CUBE needs LAMP ; DEPTH needs SPOT\n",
+                         "t.table", diagnostics));
+  const Shortcut* lights = table.find("lights");
+  ASSERT_NE(lights, nullptr);
+  ASSERT_EQ(lights->requirements.size(), 2u);
+  EXPECT_EQ(lights->requirements[0].keyword, "CUBE");
+  EXPECT_EQ(lights->requirements[0].anyOf, std::vector<std::string>{"LAMP"});
+  EXPECT_EQ(lights->options.at("off"), "DEPTH");
+}
+
 struct BadLine {
   const char* text;
   const char* diagnostic;
@@ -53,7 +66,8 @@ TEST(ShortcutTable, MalformedLinesAreReportedWithTheirColumn) {
       {"x: A | | B", "t.table:1:8: error: empty keyword set in shortcut 'x'"},
       {"x: A |", "t.table:1:6: error: empty keyword set in shortcut 'x'"},
       {"x: A B-C", "t.table:1:6: error: invalid keyword 'B-C' in shortcut 'x'"},
-      {"x: A ; opt", "t.table:1:8: error: expected 'option=KEYWORD' in shortcut 'x'"},
+      {"x: A ; opt", "t.table:1:8: error: expected 'option=KEYWORD' or 'KEYWORD needs KEYWORD...' in shortcut 'x'"},
+      {"x: A | _ B ; B needs C", "t.table:1:22: error: requirement names 'C', which shortcut 'x' does not declare"},
       {"x: A ; opt=Z", "t.table:1:12: error: option 'opt' removes 'Z', which shortcut 'x' does not declare"},
   };
   for (const BadLine& c : cases) {

@@ -50,7 +50,7 @@ TEST(UnityProfile, TierMacrosAndCgIncludes) {
                                       "UNITY_PBS_USE_BRDF1=1"}));
   EXPECT_EQ(joined(v54.macrosFor(1)).back(), "UNITY_PBS_USE_BRDF3=1");
   EXPECT_EQ(joined(v54.macrosFor(2)).back(), "UNITY_PBS_USE_BRDF2=1");
-  EXPECT_TRUE(v54.cgIncludes.empty());
+  EXPECT_EQ(v54.cgIncludes, (std::vector<std::string>{"HLSLSupport.cginc"}));
   const UnityProfile& v2022 = *UnityProfileTable::builtin().find("2022.3");
   EXPECT_EQ(v2022.cgIncludes,
             (std::vector<std::string>{"HLSLSupport.cginc", "UnityShaderVariables.cginc", "UnityShaderUtilities.cginc"}));

@@ -151,16 +151,29 @@ TEST(Shortcuts, FogHasAnOffVariant) {
 
 TEST(Shortcuts, CountsOfEveryBuiltinShortcut) {
   const std::map<std::string, size_t> expected = {
-      {"multi_compile_fwdadd", 5},      {"multi_compile_fwdadd_fullshadows", 40},
+      {"multi_compile_fwdadd", 5},      {"multi_compile_fwdadd_fullshadows", 15},
       {"multi_compile_fwdbase", 32},    {"multi_compile_shadowcaster", 2},
       {"multi_compile_fog", 4},         {"multi_compile_instancing", 2},
-      {"multi_compile_particles", 2},   {"multi_compile_lightpass", 40},
+      {"multi_compile_particles", 2},   {"multi_compile_lightpass", 15},
       {"multi_compile_shadowcollector", 4}, {"multi_compile_prepassfinal", 16}};
   for (const Shortcut& shortcut : ShortcutTable::builtin().shortcuts()) {
     ASSERT_TRUE(expected.count(shortcut.name)) << shortcut.name << " has no expected count";
     EXPECT_EQ(expand({shortcut.name}).variants.size(), expected.at(shortcut.name)) << shortcut.name;
   }
   EXPECT_EQ(ShortcutTable::builtin().shortcuts().size(), expected.size());
+}
+
+TEST(Shortcuts, FullShadowsPairEachLightTypeWithItsOwnShadow) {
+  const VariantSet set = expand({"multi_compile_fwdadd_fullshadows"});
+  EXPECT_EQ(describeAll(set),
+            Strings({"DIRECTIONAL", "DIRECTIONAL SHADOWS_SCREEN", "DIRECTIONAL SHADOWS_SCREEN SHADOWS_SOFT",
+                     "DIRECTIONAL_COOKIE", "DIRECTIONAL_COOKIE SHADOWS_SCREEN",
+                     "DIRECTIONAL_COOKIE SHADOWS_SCREEN SHADOWS_SOFT", "POINT", "POINT SHADOWS_CUBE",
+                     "POINT SHADOWS_CUBE SHADOWS_SOFT", "POINT_COOKIE", "POINT_COOKIE SHADOWS_CUBE",
+                     "POINT_COOKIE SHADOWS_CUBE SHADOWS_SOFT", "SPOT", "SPOT SHADOWS_DEPTH",
+                     "SPOT SHADOWS_DEPTH SHADOWS_SOFT"}));
+  EXPECT_EQ(set.product, 40u);
+  EXPECT_EQ(set.leftOutByRequirements, 25u);
 }
 
 TEST(Shortcuts, OptionsRemoveKeywords) {
@@ -426,6 +439,9 @@ TEST(Selection, NoLightmapKeywordsAreAddedWhereThePassDeclaresThem) {
   EXPECT_FALSE(selectVariant(v54, {"VERTEXLIGHT_ON"})->exact);
   const VariantSet later = expand({"multi_compile _ LIGHTMAP_ON", "multi_compile _ VERTEXLIGHT_ON"});
   EXPECT_EQ(withNoLightmapKeywords(later, {"VERTEXLIGHT_ON"}), Strings({"VERTEXLIGHT_ON"}));
+  // Later versions light an object without lightmaps by its probes' SH.
+  const VariantSet v2022 = expand({"multi_compile _ LIGHTMAP_ON", "multi_compile _ LIGHTPROBE_SH"});
+  EXPECT_EQ(withNoLightmapKeywords(v2022, {}), Strings({"LIGHTPROBE_SH"}));
 }
 
 TEST(Selection, EmptySetSelectsNothing) {

@@ -255,6 +255,9 @@ const std::set<std::string> kRenderChecksOnly = {"sprites-default", "ui-default"
 // Family scenes with hard-edged textures (a one-texel grid, a checker, the
 // leaf's cutout): a few pixels on texel edges differ by up to 2.6/255.
 const std::set<std::string> kHardTexelEdges = {"unlit-texture", "queues-and-fog", "legacy-vertexlit", "mobile-vertexlit"};
+// A custom lighting function is judged by the model whose formula it writes out
+// (examples/surface/Surface Custom Lighting.shader is Lambert's); auto gives it render checks.
+const std::map<std::string, std::string> kModelOf = {{"surface-custom-lighting", "lambert"}};
 
 TEST_P(ValidateScene, MatchesTheReference) {
   const std::string name = fs::path(GetParam()).stem().stem().string();
@@ -272,6 +275,8 @@ TEST_P(ValidateScene, MatchesTheReference) {
     if (kHardTexelEdges.count(name)) args.insert(args.end(), {"--threshold", "2.6"});
     judged = !kRenderChecksOnly.count(name);
   }
+  if (const auto model = kModelOf.find(name); model != kModelOf.end())
+    args.insert(args.end(), {"--model", model->second});
   const auto r = runPrism(args);
   EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
   const nlohmann::json report = reportOf(r);

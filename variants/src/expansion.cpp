@@ -69,6 +69,32 @@ VariantKey skipMask(const VariantSet& set, const KeywordPragmas& pragmas, Diagno
   return mask;
 }
 
+// A requirement by keyword ids; a keyword the pass does not declare (an
+// option removed it) is no requirement, and a missing alternative never helps.
+struct Requirement {
+  KeywordId keyword;
+  VariantKey anyOf;
+};
+
+std::vector<Requirement> requirementsOf(const VariantSet& set, const KeywordPragmas& pragmas) {
+  std::vector<Requirement> out;
+  for (const KeywordRequirement& r : pragmas.requirements) {
+    const std::optional<KeywordId> keyword = set.space.find(r.keyword);
+    if (!keyword) continue;
+    Requirement requirement{*keyword, {}};
+    for (const std::string& name : r.anyOf)
+      if (const std::optional<KeywordId> id = set.space.find(name)) requirement.anyOf.enable(*id);
+    out.push_back(requirement);
+  }
+  return out;
+}
+
+bool meetsRequirements(const VariantKey& key, const std::vector<Requirement>& requirements) {
+  for (const Requirement& r : requirements)
+    if (key.has(r.keyword) && !key.intersects(r.anyOf)) return false;
+  return true;
+}
+
 // Whether one choice of every declaration makes exactly `key`.
 bool madeByChoices(const VariantKey& key, const ChoiceIds& choices) {
   VariantKey made;
@@ -89,7 +115,7 @@ bool madeByChoices(const VariantKey& key, const ChoiceIds& choices) {
 
 // The wanted combinations the pass makes, in the order given, each once.
 void buildWanted(VariantSet& set, const ChoiceIds& choices, const VariantKey& skip,
-                 const std::vector<std::vector<std::string>>& wanted) {
+                 const std::vector<Requirement>& requirements, const std::vector<std::vector<std::string>>& wanted) {
   std::unordered_set<VariantKey, VariantKeyHash> seen;
   for (const std::vector<std::string>& names : wanted) {
     VariantKey key;
@@ -99,7 +125,8 @@ void buildWanted(VariantSet& set, const ChoiceIds& choices, const VariantKey& sk
       known = known && id.has_value();
       if (id) key.enable(*id);
     }
-    if (known && !key.intersects(skip) && madeByChoices(key, choices) && seen.insert(key).second)
+    if (known && !key.intersects(skip) && meetsRequirements(key, requirements) && madeByChoices(key, choices) &&
+        seen.insert(key).second)
       set.variants.push_back(key);
   }
   set.fromWantedList = true;
@@ -119,7 +146,7 @@ VariantSet expandVariants(const KeywordPragmas& pragmas, const ExpansionOptions&
   }
   for (const auto& ids : choices) set.product = saturatingMultiply(set.product, ids.size());
   if (set.product > options.maxVariants && wanted && wanted->size() <= options.maxVariants) {
-    buildWanted(set, choices, skipMask(set, pragmas, diagnostics), *wanted);
+    buildWanted(set, choices, skipMask(set, pragmas, diagnostics), requirementsOf(set, pragmas), *wanted);
     return set;
   }
   if (set.product > options.maxVariants) {
@@ -130,6 +157,7 @@ VariantSet expandVariants(const KeywordPragmas& pragmas, const ExpansionOptions&
   }
 
   const VariantKey skip = skipMask(set, pragmas, diagnostics);
+  const std::vector<Requirement> requirements = requirementsOf(set, pragmas);
   std::unordered_set<VariantKey, VariantKeyHash> seen;
   // Odometer over the choices; the last declaration turns fastest.
   std::vector<size_t> digit(choices.size(), 0);
@@ -137,7 +165,9 @@ VariantSet expandVariants(const KeywordPragmas& pragmas, const ExpansionOptions&
     VariantKey key;
     for (size_t d = 0; d < choices.size(); ++d)
       if (const std::optional<KeywordId>& id = choices[d][digit[d]]) key.enable(*id);
-    if (key.intersects(skip))
+    if (!meetsRequirements(key, requirements))
+      ++set.leftOutByRequirements;
+    else if (key.intersects(skip))
       ++set.skippedBySkipVariants;
     else if (!seen.insert(key).second)
       ++set.duplicatesRemoved;

@@ -85,6 +85,7 @@ void expandShortcut(const Shortcut& shortcut, const Pragma& pragma, KeywordPragm
     if (declaration.options.size() == 1 && declaration.options[0].empty()) continue;
     out.declarations.push_back(std::move(declaration));
   }
+  out.requirements.insert(out.requirements.end(), shortcut.requirements.begin(), shortcut.requirements.end());
 }
 
 void readKeywordSet(const Pragma& pragma, KeywordDeclaration declaration, KeywordPragmas& out,

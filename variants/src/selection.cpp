@@ -25,7 +25,10 @@ std::vector<std::string> withShaderFeatureDefaults(const VariantSet& set, std::v
   return enabledKeywords;
 }
 
-const std::vector<std::string> kNoLightmapKeywords = {"LIGHTMAP_OFF", "DIRLIGHTMAP_OFF", "DYNAMICLIGHTMAP_OFF"};
+// Unity 5.4's _OFF keywords, and later versions' LIGHTPROBE_SH: an object
+// without lightmaps is lit by the light probes' spherical harmonics.
+const std::vector<std::string> kNoLightmapKeywords = {"LIGHTMAP_OFF", "DIRLIGHTMAP_OFF", "DYNAMICLIGHTMAP_OFF",
+                                                      "LIGHTPROBE_SH"};
 
 std::vector<std::string> withNoLightmapKeywords(const VariantSet& set, std::vector<std::string> enabledKeywords) {
   for (const std::string& keyword : kNoLightmapKeywords)

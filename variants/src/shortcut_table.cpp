@@ -79,23 +79,48 @@ bool parseShortcutLine(const std::vector<Word>& words, SourceLocation at, Shortc
     diagnostics.error(located(column), "empty keyword set in shortcut '" + out.name + "'");
     return false;
   }
-  // Options: option=KEYWORD, where KEYWORD must belong to one of the sets.
-  for (++i; i < words.size(); i += 3) {
-    if (i + 2 >= words.size() || words[i + 1].text != "=") {
-      diagnostics.error(located(words[i].column), "expected 'option=KEYWORD' in shortcut '" + out.name + "'");
-      return false;
-    }
-    const std::string& keyword = words[i + 2].text;
-    const bool declared = std::any_of(out.sets.begin(), out.sets.end(), [&](const auto& set) {
+  auto declared = [&](const std::string& keyword) {
+    return std::any_of(out.sets.begin(), out.sets.end(), [&](const auto& set) {
       return std::find(set.begin(), set.end(), keyword) != set.end();
     });
-    if (!declared) {
-      diagnostics.error(located(words[i + 2].column),
-                        "option '" + words[i].text + "' removes '" + keyword + "', which shortcut '" +
-                            out.name + "' does not declare");
-      return false;
+  };
+  // Sections after the sets, each after a ';': options (option=KEYWORD ...),
+  // or one requirement (KEYWORD needs KEYWORD...). Every KEYWORD is the shortcut's.
+  while (i < words.size()) {
+    const size_t start = ++i;
+    size_t end = start;
+    while (end < words.size() && words[end].text != ";") ++end;
+    if (end - start >= 3 && words[start + 1].text == "needs") {
+      KeywordRequirement requirement{words[start].text, {}};
+      for (size_t k = start; k < end; ++k) {
+        if (k == start + 1) continue;
+        if (!declared(words[k].text)) {
+          diagnostics.error(located(words[k].column), "requirement names '" + words[k].text + "', which shortcut '" +
+                                                          out.name + "' does not declare");
+          return false;
+        }
+        if (k > start + 1) requirement.anyOf.push_back(words[k].text);
+      }
+      out.requirements.push_back(std::move(requirement));
+      i = end;
+      continue;
     }
-    out.options[words[i].text] = keyword;
+    for (i = start; i < end; i += 3) {
+      if (i + 2 >= end || words[i + 1].text != "=") {
+        diagnostics.error(located(words[i].column),
+                          "expected 'option=KEYWORD' or 'KEYWORD needs KEYWORD...' in shortcut '" + out.name + "'");
+        return false;
+      }
+      const std::string& keyword = words[i + 2].text;
+      if (!declared(keyword)) {
+        diagnostics.error(located(words[i + 2].column),
+                          "option '" + words[i].text + "' removes '" + keyword + "', which shortcut '" +
+                              out.name + "' does not declare");
+        return false;
+      }
+      out.options[words[i].text] = keyword;
+    }
+    i = end;
   }
   return true;
 }

@@ -1,10 +1,14 @@
 #include "prism/compiler/pipeline/link_stages.h"
 
+#include <algorithm>
 #include <map>
 #include <set>
 
+#include "prism/compiler/pipeline/blobs.h"
 #include "prism/compiler/pipeline/reported_once.h"
 #include "prism/compiler/reflection.h"
+#include "prism/compiler/spirv_tools.h"
+#include "prism/manifest/content_hash.h"
 
 namespace prism::pipeline {
 namespace {
@@ -24,19 +28,63 @@ std::string descriptorSignature(const StageReflection& r) {
   return s;
 }
 
+std::set<uint32_t> inputLocations(const StageReflection& fragment) {
+  std::set<uint32_t> locations;
+  for (const StageVariable& in : fragment.inputs) locations.insert(in.location);
+  return locations;
+}
+
+bool writesUnconsumed(const StageReflection& vertex, const std::set<uint32_t>& consumed) {
+  return std::any_of(vertex.outputs.begin(), vertex.outputs.end(),
+                     [&](const StageVariable& out) { return !consumed.count(out.location); });
+}
+
+// The vertex program without the outputs outside `consumed`, once per
+// program and set of locations; its hash, or "" after an error.
+class OutputTrimmer {
+ public:
+  OutputTrimmer(std::map<std::string, CompileCache::Entry>& blobs, const SourceLocation& at,
+                DiagnosticList& diagnostics)
+      : blobs_(blobs), at_(at), diagnostics_(diagnostics) {}
+
+  std::string trimmed(const CompiledProgram& vertex, const std::set<uint32_t>& consumed) {
+    auto [done, inserted] = hashes_.try_emplace({vertex.hash, consumed});
+    if (!inserted) return done->second;
+    std::optional<std::vector<uint32_t>> spirv = dropUnconsumedOutputs(vertex.result->spirv, consumed, at_, diagnostics_);
+    if (!spirv || !validateSpirv(*spirv, at_, diagnostics_)) return "";
+    CompileCache::Entry entry{std::move(*spirv), vertex.result->reflection, vertex.result->warnings,
+                              vertex.result->sourceDigest};
+    std::vector<StageVariable>& outputs = entry.reflection.outputs;
+    outputs.erase(std::remove_if(outputs.begin(), outputs.end(),
+                                 [&](const StageVariable& out) { return !consumed.count(out.location); }),
+                  outputs.end());
+    done->second = sha256Hex(spirvBytes(entry.spirv));
+    blobs_.emplace(done->second, std::move(entry));
+    return done->second;
+  }
+
+ private:
+  std::map<std::string, CompileCache::Entry>& blobs_;
+  const SourceLocation& at_;
+  DiagnosticList& diagnostics_;
+  std::map<std::pair<std::string, std::set<uint32_t>>, std::string> hashes_;
+};
+
 }  // namespace
 
-std::vector<LinkedPass> linkStages(const LinkInputs& inputs, const CompileOptions& options,
-                                   DiagnosticList& diagnostics) {
+LinkedStages linkStages(const LinkInputs& inputs, const CompileOptions& options, DiagnosticList& diagnostics) {
   std::map<StageKey, const CompiledProgram*> programOf;
   for (size_t i = 0; i < inputs.jobs.size(); ++i)
     programOf[inputs.jobs[i].key] = &inputs.compiled.programs[inputs.deduped.programOfJob[i]];
 
-  std::vector<LinkedPass> linked(inputs.shader.passes.size());
+  LinkedStages result;
+  result.passes.resize(inputs.shader.passes.size());
+  std::vector<LinkedPass>& linked = result.passes;
   for (size_t p = 0; p < inputs.shader.passes.size(); ++p) {
     if (!inputs.shader.programs[p]) continue;
     const PassVariants& pass = inputs.shader.passes[p];
     const SourceLocation& at = pass.pass->program->location;
+    OutputTrimmer trimmer(result.trimmedVertexBlobs, at, diagnostics);
     std::set<std::string> layouts;
     for (size_t v = 0; v < pass.variants.variants.size(); ++v) {
       // planStageJobs made both stages of every variant of a pass with a program.
@@ -50,14 +98,17 @@ std::vector<LinkedPass> linkStages(const LinkInputs& inputs, const CompileOption
       }
       layouts.insert(descriptorSignature(vertex.result->reflection) + "|" +
                      descriptorSignature(fragment.result->reflection));
-      linked[p].variants.push_back({key.names(pass.variants.space), vertex.hash, fragment.hash});
+      const std::set<uint32_t> consumed = inputLocations(fragment.result->reflection);
+      const std::string vertexBlob =
+          writesUnconsumed(vertex.result->reflection, consumed) ? trimmer.trimmed(vertex, consumed) : vertex.hash;
+      linked[p].variants.push_back({key.names(pass.variants.space), vertexBlob, fragment.hash});
     }
     linked[p].descriptorLayouts = layouts.size();
     if (layouts.size() > 1 && options.noteDescriptorLayouts)
       diagnostics.note(at, describePass(pass) + ": its variants need " + std::to_string(layouts.size()) +
                                " different descriptor layouts");
   }
-  return linked;
+  return result;
 }
 
 std::vector<LinkedPass> unlinkedPasses(const ExpandedShader& shader) {

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,14 @@ std::optional<std::vector<uint32_t>> optimizeSpirv(const std::vector<uint32_t>& 
 // debug names and lines.
 std::optional<std::vector<uint32_t>> stripSpirv(const std::vector<uint32_t>& spirv, bool stripDebugInfo,
                                                 const SourceLocation& where, DiagnosticList& diagnostics);
+
+// A vertex module without its outputs at locations outside `consumed` (the
+// fragment stage's inputs): their stores, the code only they needed and the
+// variables go. Vulkan, unlike D3D, keeps an interpolator nobody reads, and
+// its validation layer reports it. Built-in outputs are all kept.
+std::optional<std::vector<uint32_t>> dropUnconsumedOutputs(const std::vector<uint32_t>& vertex,
+                                                           const std::set<uint32_t>& consumed,
+                                                           const SourceLocation& where, DiagnosticList& diagnostics);
 
 // spirv-val for Vulkan 1.0; problems become errors at `where`.
 bool validateSpirv(const std::vector<uint32_t>& spirv, const SourceLocation& where, DiagnosticList& diagnostics);

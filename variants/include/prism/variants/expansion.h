@@ -1,6 +1,7 @@
 #pragma once
 // Expansion: the product of a pass's keyword sets in declaration order, with
-// identical keyword combinations kept once and skip_variants applied.
+// identical keyword combinations kept once, the shortcuts' requirements and
+// skip_variants applied.
 
 #include <cstdint>
 #include <functional>
@@ -29,11 +30,12 @@ struct VariantSet {
   std::vector<KeywordDeclaration> declarations;
   // The variants, unique, in product order (the first set varies slowest).
   std::vector<VariantKey> variants;
-  // Product of the set sizes before dedupe and skip_variants (saturates at
+  // Product of the set sizes before dedupe, requirements and skip_variants (saturates at
   // UINT64_MAX).
   uint64_t product = 1;
   uint64_t duplicatesRemoved = 0;
   uint64_t skippedBySkipVariants = 0;
+  uint64_t leftOutByRequirements = 0;  // a shortcut's `X needs A B` (shortcut_table.h)
   bool refused = false;  // above ExpansionOptions::maxVariants
   // Built from a list of wanted combinations instead of the whole product
   // (too large to enumerate): `variants` holds only those.

@@ -21,6 +21,7 @@ constexpr size_t kMaxKeywordLength = 1024;
 struct KeywordPragmas {
   std::vector<KeywordDeclaration> declarations;  // in declaration order
   std::vector<PragmaArgument> skippedKeywords;   // from skip_variants
+  std::vector<KeywordRequirement> requirements;  // from shortcuts
 };
 
 // True for pragma names this module understands (keyword sets, shortcuts,

@@ -4,11 +4,13 @@
 // users can read it and extend it with files of the same format:
 //
 //   # comment
-//   name: SET | SET | ... [; option=KEYWORD ...]
+//   name: SET | SET | ... [; option=KEYWORD ...] [; KEYWORD needs KEYWORD... ]...
 //
-// where SET is a space-separated list of choices (`_` for no keyword) and an
+// where SET is a space-separated list of choices (`_` for no keyword), an
 // option, given after the shortcut in a pragma, removes KEYWORD from its set
-// (e.g. `#pragma multi_compile_fwdbase novertexlight`).
+// (e.g. `#pragma multi_compile_fwdbase novertexlight`), and `X needs A B`
+// leaves out every combination with X but neither A nor B (Unity compiles a
+// shadow keyword only with the light types its include files support).
 
 #include <map>
 #include <string>
@@ -19,10 +21,17 @@
 
 namespace prism::variants {
 
+// A combination with `keyword` is made only when it has one of `anyOf`.
+struct KeywordRequirement {
+  std::string keyword;
+  std::vector<std::string> anyOf;
+};
+
 struct Shortcut {
   std::string name;
   std::vector<std::vector<std::string>> sets;  // "" = no keyword
   std::map<std::string, std::string> options;  // option word -> keyword it removes
+  std::vector<KeywordRequirement> requirements;
   SourceLocation location;                     // where the table defines it
 };
 

@@ -1,8 +1,10 @@
 #pragma once
 // Step: pair each variant's vertex and fragment programs (by StageKey, not by
-// job order), check that the vertex outputs feed the fragment inputs, and
-// count the distinct descriptor layouts of each pass's variants.
+// job order), check that the vertex outputs feed the fragment inputs, drop the
+// vertex outputs a variant's fragment stage does not read, and count the
+// distinct descriptor layouts of each pass's variants.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,14 @@ struct LinkedPass {
   size_t descriptorLayouts = 0;
 };
 
+struct LinkedStages {
+  std::vector<LinkedPass> passes;  // one per pass of the shader
+  // Vertex programs rebuilt without the outputs their fragment stage does
+  // not read, by hash: a vertex program shared by variants whose fragment
+  // stages read different inputs gives one blob per set of inputs.
+  std::map<std::string, CompileCache::Entry> trimmedVertexBlobs;
+};
+
 struct LinkInputs {
   const ExpandedShader& shader;
   const std::vector<StageJob>& jobs;
@@ -32,8 +42,7 @@ struct LinkInputs {
   const CompiledPrograms& compiled;  // every program compiled
 };
 
-// One per pass of the shader.
-std::vector<LinkedPass> linkStages(const LinkInputs& inputs, const CompileOptions& options,
+LinkedStages linkStages(const LinkInputs& inputs, const CompileOptions& options,
                                    DiagnosticList& diagnostics);
 
 // Every variant with its keywords and no blobs, for a build that stops after
