@@ -4,6 +4,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+
 #include <iostream>
 #include <sstream>
 
@@ -43,6 +45,12 @@ bool writeOutput(const std::string& path, const std::string& content, Diagnostic
 }
 
 int CommandArguments::usageError(const std::string& message) const { return cli::usageError(command, message); }
+
+std::optional<int> CommandArguments::refuseDash(const std::string& option, const std::string& why) const {
+  for (const std::string& value : parsed.values(option))
+    if (value == "-") return usageError("--" + option + " - is not possible: " + why);
+  return std::nullopt;
+}
 
 std::optional<int> readMaxVariants(const CommandArguments& command, uint64_t& maxVariants) {
   const std::optional<std::string> text = command.parsed.value("max-variants");
@@ -176,9 +184,23 @@ CommandStart startCommand(const CommandSpec& spec, const std::vector<std::string
     start.exitNow = arguments.usageError(spec.badPositionalCount);
     return start;
   }
+  // `-` is standard input or output wherever one file is read or written, and a usage error elsewhere.
+  const size_t dashes = static_cast<size_t>(std::count(parsed->positional.begin(), parsed->positional.end(), "-"));
+  if (dashes && !spec.noStandardInput.empty()) {
+    start.exitNow = arguments.usageError("- (standard input) is not possible: " + spec.noStandardInput);
+    return start;
+  }
+  if (dashes > 1) {
+    start.exitNow = arguments.usageError("standard input (-) can be read once");
+    return start;
+  }
   arguments.output = parsed->value("o") ? parsed->value("o") : parsed->value("output");
   if (spec.output == OutputOption::Required && !arguments.output) {
     start.exitNow = arguments.usageError(spec.missingOutput);
+    return start;
+  }
+  if (arguments.outputIsStdout() && !spec.noStandardOutput.empty()) {
+    start.exitNow = arguments.usageError("-o - is not possible: " + spec.noStandardOutput);
     return start;
   }
   arguments.parsed = std::move(*parsed);

@@ -39,6 +39,12 @@ struct CommandSpec {
   bool shaderSources = false;
   // Reads scenes that may name Unity's built-in shaders: accepts --unity-shaders DIR (unityShadersFolder).
   bool unityShaders = false;
+  // Why `-o -` is a usage error ("compile writes a folder ..."); empty where
+  // -o - is standard output.
+  std::string noStandardOutput = {};
+  // Why an input file `-` is a usage error; empty where `-` is standard
+  // input, which can be read once.
+  std::string noStandardInput = {};
 };
 
 // The --help lines of the shader-source options, the same in every command
@@ -97,6 +103,9 @@ struct CommandArguments {
   DiagnosticList withWarningOptions(const DiagnosticList& diagnostics) const;
   // Whether the output is `-o -`: standard output.
   bool outputIsStdout() const { return output && *output == "-"; }
+  // The usage error's exit status when `--OPTION -` was given to an option
+  // that writes or reads a folder or a file with a name of its own: `why`.
+  std::optional<int> refuseDash(const std::string& option, const std::string& why) const;
 };
 
 // The name diagnostics give an input: "<stdin>" for "-", else the path.

@@ -17,7 +17,8 @@ const char* const kUsage = R"(usage: prism collect [options] SCENE.scene.json...
 Finds the (shader, pass, keywords) each scene draws with, by the renderer's own
 light assignment and variant selection, without compiling or rendering, and
 writes them as a variant collection (docs/COLLECTIONS.md) for
-'prism compile --collection'.
+'prism compile --collection'. A SCENE of - is read from standard input and
+names its files relative to the current folder.
 
 options:
   -o, --output FILE            the collection to write (required; - for standard output)
@@ -60,8 +61,11 @@ int runCollectCommand(const std::vector<std::string>& args) {
   DiagnosticList diagnostics;
   std::vector<scene::Scene> scenes;
   const std::optional<std::string> unity = unityShadersFolder(command);
+  // A scene from standard input (-) resolves its relative paths against the current folder, as in render.
   for (const std::string& path : parsed.positional)
-    if (auto scene = scene::loadScene(path, diagnostics, {unity.value_or("")})) scenes.push_back(std::move(*scene));
+    if (const std::optional<std::string> text = readInput(path, diagnostics))
+      if (auto scene = scene::parseScene(*text, inputName(path), diagnostics, {unity.value_or("")}))
+        scenes.push_back(std::move(*scene));
   std::optional<VariantCollection> collection;
   if (!diagnostics.hasErrors()) collection = tools::collectSceneVariants(scenes, options, diagnostics, unity);
   const std::string text = collection ? jsonText(collectionJson(*collection), 2) + "\n" : "";

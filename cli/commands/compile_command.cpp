@@ -143,7 +143,10 @@ const CommandSpec kCommand{
     /*minPositional=*/1,
     /*maxPositional=*/kAnyCount,
     /*badPositionalCount=*/"no input files",
-    /*shaderSources=*/true};
+    /*shaderSources=*/true,
+    /*unityShaders=*/false,
+    /*noStandardOutput=*/"compile writes a folder (a manifest and its blobs)",
+    /*noStandardInput=*/"compile names each manifest after its shader file"};
 
 }  // namespace
 
@@ -154,7 +157,8 @@ int runCompileCommand(const std::vector<std::string>& args) {
   const ParsedArguments& parsed = command.parsed;
   auto usageError = [&](const std::string& message) { return command.usageError(message); };
   const std::string& output = *command.output;
-  if (command.outputIsStdout()) return usageError("-o - is not possible: compile writes a folder (a manifest and its blobs)");
+  if (const std::optional<int> exit = command.refuseDash("depfile", "compile prints its summary on standard output"))
+    return *exit;
   const auto depfile = parsed.value("depfile");
   if (depfile && parsed.positional.size() != 1) return usageError("--depfile takes one input file");
 

@@ -23,7 +23,8 @@ loadEmbeddedShader (prism/runtime/shader_library.h).
 options:
   -o, --output FILE            the C++ source to write (- for standard output)
   --header FILE                write a header declaring the function (left alone when it
-                               already holds the same text); at least one of -o and --header
+                               already holds the same text; - for standard output); at least
+                               one of -o and --header
   --function NAME              the function's name, may be qualified: my::shaders (required)
   --diagnostics-format FORMAT  text (default) or json, for messages on stderr
   -h, --help                   show this help
@@ -39,7 +40,11 @@ const CommandSpec kCommand{
     /*missingOutput=*/"",
     /*minPositional=*/1,
     /*maxPositional=*/kAnyCount,
-    /*badPositionalCount=*/"no manifests given"};
+    /*badPositionalCount=*/"no manifests given",
+    /*shaderSources=*/false,
+    /*unityShaders=*/false,
+    /*noStandardOutput=*/"",
+    /*noStandardInput=*/"embed reads each manifest's blobs from the manifest's folder"};
 
 }  // namespace
 
@@ -50,6 +55,8 @@ int runEmbedCommand(const std::vector<std::string>& args) {
   const ParsedArguments& parsed = command.parsed;
   const auto header = parsed.value("header");
   if (!command.output && !header) return command.usageError("no output file: give -o OUT.cpp, --header OUT.h or both");
+  if (header && *header == "-" && command.outputIsStdout())
+    return command.usageError("-o - and --header - cannot both be standard output");
   const auto function = parsed.value("function");
   if (!function) return command.usageError("no function name: give --function NAME");
   if (!tools::isQualifiedCppName(*function))
@@ -62,8 +69,10 @@ int runEmbedCommand(const std::vector<std::string>& args) {
   if (!diagnostics.hasErrors()) {
     const tools::EmbeddedSource generated = tools::generateEmbeddedSource(shaders, *function);
     // An unchanged header keeps its time, so the C++ that includes it is not recompiled.
-    if ((!header || writeFileAtomicallyIfChanged(*header, generated.header, {*header, 0, 0}, diagnostics)) &&
-        command.output)
+    const bool headerWritten = !header || (*header == "-" ? writeOutput(*header, generated.header, diagnostics)
+                                                          : writeFileAtomicallyIfChanged(*header, generated.header,
+                                                                                         {*header, 0, 0}, diagnostics));
+    if (headerWritten && command.output)
       writeOutput(*command.output, generated.source, diagnostics);
   }
   command.report(diagnostics);

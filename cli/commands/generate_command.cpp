@@ -16,7 +16,9 @@ const char* const kUsage = R"(usage: prism generate [options] FILE
 Prints FILE with each surface shader program (a CGPROGRAM block holding
 '#pragma surface') replaced by the passes Prism generates for it: ForwardBase,
 ForwardAdd and, with addshadow, ShadowCaster (docs/SURFACE_SHADERS.md). The
-output is ShaderLab that 'prism compile' reads as it is.
+output is ShaderLab that 'prism compile' reads as it is. A FILE of - is the
+shader on standard input (<stdin> in messages; its includes are found from the
+current folder).
 
 options:
 )" PRISM_SHADER_SOURCE_USAGE R"(  --diagnostics-format FORMAT  text (default) or json, for messages on stderr
@@ -45,11 +47,19 @@ int runGenerateCommand(const std::vector<std::string>& args) {
   UnityProfileTable profiles;
   if (const std::optional<int> exit = readShaderSourceOptions(command, profiles, options)) return *exit;
 
-  const std::string& path = command.parsed.positional[0];
+  const std::string& argument = command.parsed.positional[0];
+  const std::string path = inputName(argument);
   DiagnosticList diagnostics;
   SourceFileCache files;
   std::string generated;
-  if (std::shared_ptr<const std::string> text = files.read(path)) {
+  std::shared_ptr<const std::string> text;
+  if (argument == "-") {
+    if (std::optional<std::string> input = readInput(argument, diagnostics))
+      text = std::make_shared<const std::string>(std::move(*input));
+  } else {
+    text = files.read(path);
+  }
+  if (text) {
     if (std::optional<shaderlab::Shader> shader = shaderlab::parseShaderLab(*text, path, diagnostics)) {
       if (!diagnostics.hasErrors()) {
         const std::vector<surface::GeneratedText> passes =
@@ -57,7 +67,7 @@ int runGenerateCommand(const std::vector<std::string>& args) {
         generated = surface::withGeneratedPasses(*text, passes);
       }
     }
-  } else {
+  } else if (argument != "-") {
     const std::string why = files.whyUnreadable(path);
     diagnostics.error({path, 0, 0}, why.empty() ? "cannot open file" : why);
   }

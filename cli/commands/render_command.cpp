@@ -170,6 +170,10 @@ int runRenderCommand(const std::vector<std::string>& args) {
   if (command.outputIsStdout() && (parsed.has("json") || parsed.has("stats")))
     return command.usageError("-o - writes the PNG to standard output: it cannot also take --json or --stats");
 
+  for (const char* folder : {"frame-debug", "manifest"})
+    if (const std::optional<int> exit = command.refuseDash(folder, "it names a folder"))
+      return *exit;
+
   CompileOptions compile;
   UnityProfileTable profiles;
   if (const std::optional<int> exit = readShaderSourceOptions(command, profiles, compile)) return *exit;

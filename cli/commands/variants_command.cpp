@@ -94,8 +94,6 @@ int runVariantsCommand(const std::vector<std::string>& args) {
 
   std::vector<ShaderReport> reports;
   bool anyErrors = false;
-  if (std::count(parsed.positional.begin(), parsed.positional.end(), "-") > 1)
-    return command.usageError("standard input (-) can be read once");
   for (const std::string& path : parsed.positional) {
     ShaderReport& report = reports.emplace_back();
     report.file = path;

@@ -3,8 +3,9 @@
 #   stdin_test.sh PRISM SOURCE_DIR
 # The report of a shader read from standard input is the report of the file,
 # with <stdin> as its name; #includes are found from the current folder.
-# reflect - reads a manifest or a SPIR-V module; render - a scene, whose
-# paths are then relative to the current folder.
+# reflect - reads a manifest or a SPIR-V module; generate - a shader; render -
+# and collect - a scene, whose paths are then relative to the current folder;
+# embed --header - prints the header.
 set -euo pipefail
 prism=$1
 cd "$2/examples/tutorial"
@@ -34,8 +35,21 @@ blob=$(ls "$work/out/blobs/"*.spv | head -n 1)
 reflected=$("$prism" reflect - <"$blob")
 grep -qF '<stdin> (' <<<"$reflected" || fail "reflect - of a .spv is not read as SPIR-V"
 
+# embed --header - prints the header it would write.
+"$prism" embed "$manifest" --header "$work/s.h" --function f
+[[ $("$prism" embed "$manifest" --header - --function f) == "$(cat "$work/s.h")" ]] || fail "embed --header - differs from the header file"
+
+# generate - prints what generate FILE prints (no file name is in the output).
+surface=$(ls "$2"/tests/golden/surface/*.shader | head -n 1)
+[[ $("$prism" generate - <"$surface") == "$("$prism" generate "$surface")" ]] || fail "generate - differs from generate FILE"
+
 cd "$2/examples/scenes"
 scene=batching-two-lights.scene.json
+# collect - finds what collect FILE finds; the collection names the scene <stdin>.
+"$prism" collect "$scene" -o "$work/from-file.collection.json" >/dev/null
+"$prism" collect - -o - <"$scene" >"$work/from-stdin.collection.json"
+[[ $(sed 's/"<stdin>"/"'"$scene"'"/' "$work/from-stdin.collection.json") == "$(cat "$work/from-file.collection.json")" ]] ||
+  fail "collect - differs from collect FILE"
 "$prism" render "$scene" -o "$work/from-file.png"
 "$prism" render - -o - <"$scene" >"$work/from-stdin.png"
 cmp -s "$work/from-file.png" "$work/from-stdin.png" || fail "render - -o - differs from render FILE -o FILE"

@@ -307,6 +307,33 @@ TEST(CliRender, AMissingVariantIsAnErrorUnlessFallbackIsAllowed) {
   std::filesystem::remove(out);
 }
 
+// As render --json, a failed reflect --json and validate --json print their
+// object, of the same shape as on success, with the diagnostics.
+TEST(Cli, FailedReflectAndValidateJsonKeepTheirShape) {
+  auto r = runPrism({"reflect", "--json", "no/such.manifest.json"});
+  EXPECT_EQ(r.exitCode, 1);
+  auto j = nlohmann::ordered_json::parse(r.out, nullptr, false);
+  ASSERT_FALSE(j.is_discarded()) << r.out;
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : j.items()) keys.push_back(key);
+  EXPECT_EQ(keys, (std::vector<std::string>{"formatVersion", "file", "blobs", "diagnostics"}));
+  EXPECT_EQ(j["blobs"], nlohmann::ordered_json::array());
+  ASSERT_EQ(j["diagnostics"].size(), 1u);
+  EXPECT_EQ(j["diagnostics"][0]["message"], "cannot open file: No such file or directory");
+
+  r = runPrism({"validate", "--json", "no/such.shader"});
+  EXPECT_EQ(r.exitCode, 1);
+  j = nlohmann::ordered_json::parse(r.out, nullptr, false);
+  ASSERT_FALSE(j.is_discarded()) << r.out;
+  keys.clear();
+  for (const auto& [key, value] : j.items()) keys.push_back(key);
+  EXPECT_EQ(keys, (std::vector<std::string>{"formatVersion", "passed", "thresholdSteps", "cases", "skipped", "diagnostics"}));
+  EXPECT_EQ(j["passed"], false);
+  EXPECT_EQ(j["cases"], nlohmann::ordered_json::array());
+  ASSERT_EQ(j["diagnostics"].size(), 1u);
+  EXPECT_EQ(j["diagnostics"][0]["file"], "no/such.shader");
+}
+
 TEST(CliRender, BadScenesNameTheJsonPath) {
   const auto r = runPrism({"render", "tests/fixtures/render/bad.scene.json", "-o", "/tmp/never.png"});
   EXPECT_EQ(r.exitCode, 1);
@@ -708,6 +735,48 @@ TEST(Cli, DashAsOutputIsStandardOutput) {
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_EQ(r.err.substr(0, r.err.find('\n')),
             "prism compile: -o - is not possible: compile writes a folder (a manifest and its blobs)");
+  EXPECT_FALSE(std::filesystem::exists(std::string(sourceDir()) + "/-"));
+}
+
+// Where `-` cannot be standard input or output (a folder, a file whose name
+// names what is written, a second output), it is a usage error saying why,
+// the same shape in every command, and nothing named "-" is created.
+TEST(Cli, DashWhereItCannotBeStandardInputOrOutputIsAUsageError) {
+  TempDir dir;
+  const std::string out = dir.str() + "/out";
+  ASSERT_EQ(runPrism({"compile", "--no-cache", "-q", kTutorial, "-o", out}).exitCode, 0);
+  const std::string manifest = out + "/My First Lighting Shader.manifest.json";
+  const std::string scene = "examples/scenes/spotlight.scene.json";
+  struct Case {
+    std::vector<std::string> args;
+    std::string error;
+  };
+  const std::vector<Case> cases = {
+      {{"compile", "-", "-o", out}, "prism compile: - (standard input) is not possible: compile names each manifest after its shader file"},
+      {{"compile", kTutorial, "-o", out, "--depfile", "-"},
+       "prism compile: --depfile - is not possible: compile prints its summary on standard output"},
+      {{"embed", "-", "-o", dir.str() + "/s.cpp", "--function", "f"},
+       "prism embed: - (standard input) is not possible: embed reads each manifest's blobs from the manifest's folder"},
+      {{"embed", manifest, "-o", "-", "--header", "-", "--function", "f"},
+       "prism embed: -o - and --header - cannot both be standard output"},
+      {{"validate", "-"},
+       "prism validate: - (standard input) is not possible: validate needs a .shader file, a manifest or a folder of manifests"},
+      {{"validate", kTutorial, "-o", "-"},
+       "prism validate: -o - is not possible: validate writes a folder (report.md, report.html and the pictures)"},
+      {{"validate", "--scene", "-"},
+       "prism validate: --scene - is not possible: validate names its cases and finds golden images by the scene's file"},
+      {{"render", scene, "-o", dir.str() + "/a.png", "--frame-debug", "-"},
+       "prism render: --frame-debug - is not possible: it names a folder"},
+      {{"render", scene, "-o", dir.str() + "/a.png", "--manifest", "-"}, "prism render: --manifest - is not possible: it names a folder"},
+      {{"collect", "-", "-", "-o", "-"}, "prism collect: standard input (-) can be read once"},
+      {{"generate", "-", "-"}, "prism generate: expected one input file"},
+  };
+  for (const Case& c : cases) {
+    const auto r = runPrism(c.args);
+    EXPECT_EQ(r.exitCode, 2) << c.args[0] << ": " << r.err;
+    EXPECT_EQ(r.err.substr(0, r.err.find('\n')), c.error);
+    EXPECT_EQ(r.out, "");
+  }
   EXPECT_FALSE(std::filesystem::exists(std::string(sourceDir()) + "/-"));
 }
 
