@@ -53,6 +53,7 @@ add_executable(prism_unit_tests
   unit/hostile_input_test.cpp
   unit/io_test.cpp
   unit/json_output_test.cpp
+  unit/json_docs_test.cpp
   unit/blob_checks_test.cpp
   unit/source_text_test.cpp
   unit/image_test.cpp

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "../command_preamble.h"
+#include "../variants_report.h"
 #include "commands.h"
 #include "prism/compiler/manifest_blobs.h"
 #include "prism/compiler/reflection.h"
@@ -178,12 +179,14 @@ int runReflectCommand(const std::vector<std::string>& args) {
       readManifest(path, *bytes, entries, diagnostics);
     }
   }
-  if (diagnostics.hasErrors()) {
+  const bool failed = diagnostics.hasErrors();
+  if (failed) {
     command.report(diagnostics);
-    return kExitInputErrors;
+    if (!parsed.has("json")) return kExitInputErrors;
+    entries.clear();  // what a broken input says is not shown
   }
   if (parsed.has("json")) {
-    // One shape for a manifest and for a .spv file: a list of blobs.
+    // One shape for a manifest and for a .spv file, and for an input with errors: a list of blobs (then empty).
     nlohmann::ordered_json out = jsonOutput();
     out["file"] = path;
     out["blobs"] = nlohmann::ordered_json::array();
@@ -198,7 +201,9 @@ int runReflectCommand(const std::vector<std::string>& args) {
                               {"usedBy", usedBy},
                               {"reflection", manifest::reflectionJson(e.reflection)}});
     }
+    out["diagnostics"] = diagnosticsJson(diagnostics);
     std::cout << jsonText(out, 2) << '\n';
+    if (failed) return kExitInputErrors;
   } else {
     for (size_t i = 0; i < entries.size(); ++i) {
       if (i) std::cout << "\n";

@@ -12,7 +12,9 @@
 
 #include "../command_preamble.h"
 #include "../progress_line.h"
+#include "../variants_report.h"
 #include "commands.h"
+#include "prism/diagnostics/json_text.h"
 #include "prism/io/atomic_file.h"
 #include "prism/validation/report_format.h"
 #include "prism/validation/validation.h"
@@ -58,6 +60,18 @@ options:
 exit status: 0 every case passed, 1 a case failed or the input has errors, 2 bad usage
 )";
 
+// The report as JSON with the run's diagnostics, in one shape also when the
+// input had errors: then no case, and "passed" false.
+void printJson(const validation::ValidationReport* report, double thresholdSteps, const CommandArguments& command,
+               const DiagnosticList& diagnostics) {
+  validation::ValidationReport none;
+  none.thresholdSteps = thresholdSteps;
+  nlohmann::ordered_json out = nlohmann::ordered_json::parse(validation::reportJson(report ? *report : none));
+  if (!report || command.failed(diagnostics)) out["passed"] = false;
+  out["diagnostics"] = diagnosticsJson(command.withWarningOptions(diagnostics));
+  std::cout << jsonText(out, 2) << '\n';
+}
+
 bool writeImage(const scene::Image& image, const std::string& path, DiagnosticList& diagnostics) {
   return scene::isValidImage(image) && scene::writePng(image, path, diagnostics);
 }
@@ -73,7 +87,9 @@ const CommandSpec kCommand{
     /*maxPositional=*/1,
     /*badPositionalCount=*/"give one shader, manifest or manifest folder",
     /*shaderSources=*/true,
-    /*unityShaders=*/true};
+    /*unityShaders=*/true,
+    /*noStandardOutput=*/"validate writes a folder (report.md, report.html and the pictures)",
+    /*noStandardInput=*/"validate needs a .shader file, a manifest or a folder of manifests"};
 
 }  // namespace
 
@@ -85,6 +101,8 @@ int runValidateCommand(const std::vector<std::string>& args) {
   auto usage = [&](const std::string& message) { return command.usageError(message); };
   validation::ValidationOptions options;
   options.scenes = parsed.values("scene");
+  if (const std::optional<int> exit = command.refuseDash("scene", "validate names its cases and finds golden images by the scene's file"))
+    return *exit;
   if (parsed.positional.empty() && options.scenes.empty()) return usage("give a shader, a manifest folder or --scene");
   if (auto model = parsed.value("model")) {
     if (auto m = validation::lightingModelFromName(*model)) options.model = *m;
@@ -134,6 +152,7 @@ int runValidateCommand(const std::vector<std::string>& args) {
   readCollectionOptions(command, options.compile, diagnostics);
   if (diagnostics.hasErrors()) {
     command.report(diagnostics);
+    if (parsed.has("json")) printJson(nullptr, options.thresholdSteps, command, diagnostics);
     return kExitInputErrors;
   }
   const auto report = validation::validate(parsed.positional.empty() ? "" : parsed.positional[0], options, diagnostics);
@@ -153,10 +172,9 @@ int runValidateCommand(const std::vector<std::string>& args) {
   compiling.erase();
   progress.erase();
   command.report(diagnostics);
+  if (parsed.has("json")) printJson(report ? &*report : nullptr, options.thresholdSteps, command, diagnostics);
   if (!report || command.failed(diagnostics)) return kExitInputErrors;
-  if (parsed.has("json")) {
-    std::cout << validation::reportJson(*report);
-  } else {
+  if (!parsed.has("json")) {
     for (const validation::ValidationCase& c : report->cases) {
       std::cout << validation::caseLine(c) << '\n';
       for (const std::string& f : c.failures) std::cout << "     " << f << '\n';

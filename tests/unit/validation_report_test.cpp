@@ -2,6 +2,7 @@
 // (tests/golden/validation/report.expected.*). Re-bless with PRISM_BLESS=1.
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <limits>
 
@@ -88,6 +89,18 @@ TEST(ValidationReportFormat, RenderCheckRowsPrintNoNumbersAgainstTheReference) {
                   "message");
   EXPECT_EQ(caseLine(sampleReport().cases[1]),
             "FAIL Custom_Shader-gamma-forwardadd-spot  max  81.019/255  mean  0.0013/255  PSNR   97.5 dB");
+
+  // Neither do the Markdown row and the JSON: there the numbers against the reference are null.
+  ValidationReport report;
+  report.cases.push_back(checks);
+  const std::string markdown = reportMarkdown(report);
+  EXPECT_NE(markdown.find("| render checks | - | - | - | - | - | - | pass |"), std::string::npos) << markdown;
+  EXPECT_EQ(markdown.find("255.0"), std::string::npos) << markdown;
+  EXPECT_EQ(markdown.find("5.9"), std::string::npos) << markdown;
+  const nlohmann::json json = nlohmann::json::parse(reportJson(report))["cases"][0];
+  for (const char* field : {"maxSteps", "meanSteps", "maxLinear", "meanLinear", "psnr", "compared", "overThreshold", "worst"})
+    EXPECT_TRUE(json[field].is_null()) << field << ": " << json[field];
+  EXPECT_EQ(json["judgedBy"], "render checks");
 }
 
 TEST(ValidationReportFormat, PassesOnlyWithoutFailures) {

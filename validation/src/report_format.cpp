@@ -182,6 +182,13 @@ std::string reportJson(const ValidationReport& r) {
     nlohmann::ordered_json variants = nlohmann::ordered_json::array();
     for (const VariantId& v : c.variants)
       variants.push_back({{"shader", v.shader}, {"pass", v.pass}, {"lightMode", v.lightMode}, {"keywords", v.keywords}});
+    // Numbers against the reference only where the case was judged by it; a
+    // render-checked case's comparison means nothing, so those are null.
+    const auto judged = [&](const nlohmann::ordered_json& value) {
+      return c.standardModel ? value : nlohmann::ordered_json(nullptr);
+    };
+    const nlohmann::ordered_json psnr =
+        std::isinf(m.psnr) ? nlohmann::ordered_json("inf") : nlohmann::ordered_json(m.psnr);
     cases.push_back({{"name", c.name},
                      {"scene", c.scene},
                      {"colorSpace", scene::colorSpaceName(c.colorSpace)},
@@ -190,17 +197,17 @@ std::string reportJson(const ValidationReport& r) {
                      {"passed", c.passed()},
                      {"failures", c.failures},
                      {"warnings", c.warnings},
-                     {"maxSteps", m.maxSteps},
-                     {"meanSteps", m.meanSteps},
-                     {"maxLinear", m.maxLinear},
-                     {"meanLinear", m.meanLinear},
-                     {"psnr", std::isinf(m.psnr) ? nlohmann::ordered_json("inf") : nlohmann::ordered_json(m.psnr)},
+                     {"maxSteps", judged(m.maxSteps)},
+                     {"meanSteps", judged(m.meanSteps)},
+                     {"maxLinear", judged(m.maxLinear)},
+                     {"meanLinear", judged(m.meanLinear)},
+                     {"psnr", judged(psnr)},
                      {"pixels", m.pixels},
-                     {"compared", m.compared},
+                     {"compared", judged(m.compared)},
                      {"coveredPixels", c.coveredPixels},
-                     {"overThreshold", m.overThreshold},
+                     {"overThreshold", judged(m.overThreshold)},
                      {"nonFinite", m.nonFinite},
-                     {"worst", {m.worstX, m.worstY}},
+                     {"worst", judged({m.worstX, m.worstY})},
                      {"images", {{"gpu", imageFile(c, "gpu")}, {"reference", imageFile(c, "reference")},
                                  {"diff", imageFile(c, "diff")}}}});
   }
