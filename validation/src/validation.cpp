@@ -498,7 +498,8 @@ std::optional<ValidationReport> validate(const std::string& input, const Validat
     } else if (endsWith(input, ".manifest.json")) {
       if (const ShaderUnderTest* s = validator.fromManifest(input)) shaders.push_back(s);
     } else if (endsWith(input, ".shader")) {
-      if (!fs::exists(input, error)) diagnostics.error({input, 0, 0}, "cannot open file: No such file or directory");
+      if (!fs::exists(input, error))  // the system's reason: a folder on the way may be unreadable
+        diagnostics.error({input, 0, 0}, "cannot open file: " + (error ? error.message() : std::string("No such file or directory")));
       for (scene::ColorSpace space : options.colorSpaces)
         if (!diagnostics.hasErrors())
           if (const ShaderUnderTest* s = validator.compiled(input, space)) shaders.push_back(s);
