@@ -131,8 +131,10 @@ TEST(Validate, AShaderOutsideTheStandardModelGetsRenderChecks) {
   const nlohmann::json report = reportOf(r);
   ASSERT_EQ(report["cases"].size(), 1u);
   EXPECT_EQ(report["cases"][0]["judgedBy"], "render checks");
-  EXPECT_GT(report["cases"][0]["maxSteps"].get<double>(), 10.0);  // it is not the standard model, and not judged so
-  // Forcing the standard model on it fails.
+  // Not judged by the reference, so no numbers against it.
+  EXPECT_TRUE(report["cases"][0]["maxSteps"].is_null()) << report["cases"][0];
+  EXPECT_TRUE(report["cases"][0]["psnr"].is_null()) << report["cases"][0];
+  // It is not the standard model: forcing that model on it fails.
   const auto forced = runPrism({"validate", "tests/fixtures/validation/Unlit Tint.shader", "--color-space", "gamma",
                                 "--model", "standard"});
   EXPECT_EQ(forced.exitCode, 1);
