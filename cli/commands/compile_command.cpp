@@ -159,6 +159,7 @@ int runCompileCommand(const std::vector<std::string>& args) {
   const std::string& output = *command.output;
   if (const std::optional<int> exit = command.refuseDash("depfile", "compile prints its summary on standard output"))
     return *exit;
+  if (const std::optional<int> exit = command.refuseDash("cache", "it names a folder")) return *exit;
   const auto depfile = parsed.value("depfile");
   if (depfile && parsed.positional.size() != 1) return usageError("--depfile takes one input file");
 

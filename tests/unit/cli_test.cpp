@@ -755,6 +755,7 @@ TEST(Cli, DashWhereItCannotBeStandardInputOrOutputIsAUsageError) {
       {{"compile", "-", "-o", out}, "prism compile: - (standard input) is not possible: compile names each manifest after its shader file"},
       {{"compile", kTutorial, "-o", out, "--depfile", "-"},
        "prism compile: --depfile - is not possible: compile prints its summary on standard output"},
+      {{"compile", kTutorial, "-o", out, "--cache", "-"}, "prism compile: --cache - is not possible: it names a folder"},
       {{"embed", "-", "-o", dir.str() + "/s.cpp", "--function", "f"},
        "prism embed: - (standard input) is not possible: embed reads each manifest's blobs from the manifest's folder"},
       {{"embed", manifest, "-o", "-", "--header", "-", "--function", "f"},
