@@ -85,8 +85,10 @@ TEST(UnityProfile, ShortcutLinesGiveAVersionItsKeywordSets) {
                   {"DYNAMICLIGHTMAP_OFF", "DYNAMICLIGHTMAP_ON"}, {"", "UNITY_HDR_ON"}}));
   EXPECT_EQ(v54.shortcuts.find("multi_compile_fwdadd")->sets,
             variants::ShortcutTable::builtin().find("multi_compile_fwdadd")->sets);
-  EXPECT_EQ(v2022.shortcuts.find("multi_compile_fwdbase")->sets,
-            variants::ShortcutTable::builtin().find("multi_compile_fwdbase")->sets);
+  // 2022.3's is the table's with LIGHTPROBE_SH before VERTEXLIGHT_ON.
+  Sets v2022Fwdbase = variants::ShortcutTable::builtin().find("multi_compile_fwdbase")->sets;
+  v2022Fwdbase.insert(v2022Fwdbase.end() - 1, {"", "LIGHTPROBE_SH"});
+  EXPECT_EQ(v2022.shortcuts.find("multi_compile_fwdbase")->sets, v2022Fwdbase);
   EXPECT_EQ(v2022.shortcuts.find("multi_compile_fwdbase")->sets[1], (std::vector<std::string>{"", "LIGHTMAP_ON"}));
 
   // A file's shortcut lines, located in the file; they are part of the hash.
