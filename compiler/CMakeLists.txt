@@ -48,7 +48,10 @@ prism_library(compiler
     src/unity_profile.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/builtin_profiles.cpp
     src/compile_pipeline.cpp
+    src/build_key.cpp
     src/build_stamp.cpp
+    src/build_record.cpp
+    src/file_records.cpp
     src/stored_warnings.cpp
     src/pipeline/parse_and_expand.cpp
     src/pipeline/pass_program.cpp

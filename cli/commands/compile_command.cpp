@@ -270,10 +270,12 @@ int runCompileCommand(const std::vector<std::string>& args) {
     nlohmann::ordered_json entry{{"file", path}};
     if (!options.shard) entry["manifest"] = manifest;
     entry["upToDate"] = built->upToDate;
+    entry["fromRecord"] = built->fromRecord;
     entry["variants"] = s.variants;
     entry["strippedVariants"] = s.strippedVariants;
     entry["stagePrograms"] = s.stagePrograms;
     entry["uniqueStagePrograms"] = s.uniqueStagePrograms;
+    entry["preprocessed"] = s.preprocessed;
     if (options.shard) entry["shardPrograms"] = s.shardPrograms;
     entry["compiled"] = s.compiled;
     entry["cacheHits"] = s.cacheHits;
@@ -287,6 +289,9 @@ int runCompileCommand(const std::vector<std::string>& args) {
     if (json || command.quiet) continue;
     if (built->upToDate) {
       std::cout << path << ": up to date -> " << manifest << "\n";
+    } else if (built->fromRecord) {
+      std::cout << path << ": " << s.variants << " variants, " << s.blobs << " blobs, " << s.bytes
+                << " bytes, from the cache's build record -> " << manifest << "\n";
     } else if (options.shard) {
       std::cout << path << ": shard " << options.shard->index << "/" << options.shard->count << ": "
                 << s.shardPrograms << " of " << s.uniqueStagePrograms << " unique stage programs (" << s.compiled

@@ -31,6 +31,33 @@ const std::string kMagicPrefix = "PRISM-CACHE ";
 // Far above any stage program and its reflection.
 constexpr std::uintmax_t kMaxEntryBytes = std::uintmax_t{256} << 20;
 
+enum class EntryCheck { Valid, OtherVersion, Corrupt };
+
+// magic, the entry's key and a newline, 64 hex digits of the payload's SHA-256, newline, payload;
+// `payload` is set when the entry is valid.
+EntryCheck checkEntry(const std::string& file, const std::string& key, std::string_view& payload) {
+  if (file.compare(0, kMagicPrefix.size(), kMagicPrefix) == 0 && file.compare(0, kMagic.size(), kMagic) != 0)
+    return EntryCheck::OtherVersion;
+  const std::string keyLine = key + "\n";
+  const size_t headerSize = kMagic.size() + keyLine.size() + 65;
+  if (file.size() < headerSize + 8 || file.compare(0, kMagic.size(), kMagic) != 0) return EntryCheck::Corrupt;
+  // A valid entry of another key (copied or renamed over this one) is not this entry.
+  if (file.compare(kMagic.size(), keyLine.size(), keyLine) != 0) return EntryCheck::Corrupt;
+  payload = std::string_view(file.data() + headerSize, file.size() - headerSize);
+  if (file.compare(kMagic.size() + keyLine.size(), 64, sha256Hex(payload)) != 0) return EntryCheck::Corrupt;
+  return EntryCheck::Valid;
+}
+
+// The SPIR-V at the payload's start, its size first; nullopt when the size does not fit.
+std::optional<std::vector<uint32_t>> payloadSpirv(std::string_view payload) {
+  uint64_t spirvBytes = 0;
+  std::memcpy(&spirvBytes, payload.data(), 8);
+  if (spirvBytes % 4 != 0 || spirvBytes > payload.size() - 8) return std::nullopt;
+  std::vector<uint32_t> spirv(spirvBytes / 4);
+  std::memcpy(spirv.data(), payload.data() + 8, spirvBytes);
+  return spirv;
+}
+
 }  // namespace
 
 std::string CompileCache::defaultDirectory() {
@@ -57,27 +84,20 @@ std::optional<CompileCache::Entry> CompileCache::load(const std::string& key, bo
     return std::nullopt;
   }
   const std::string& file = *bytes;
-  // magic, the entry's key and a newline, 64 hex digits of the payload's SHA-256, newline, payload
   auto corrupt = [&]() -> std::optional<Entry> {
     ++corrupt_;
     if (corruptFound) *corruptFound = true;
     return std::nullopt;
   };
-  if (file.compare(0, kMagicPrefix.size(), kMagicPrefix) == 0 && file.compare(0, kMagic.size(), kMagic) != 0)
-    return std::nullopt;  // another version's entry: compiled again and replaced
-  const std::string keyLine = key + "\n";
-  const size_t headerSize = kMagic.size() + keyLine.size() + 65;
-  if (file.size() < headerSize + 8 || file.compare(0, kMagic.size(), kMagic) != 0) return corrupt();
-  // A valid entry of another key (copied or renamed over this one) is not this entry.
-  if (file.compare(kMagic.size(), keyLine.size(), keyLine) != 0) return corrupt();
-  const std::string_view payload(file.data() + headerSize, file.size() - headerSize);
-  if (file.compare(kMagic.size() + keyLine.size(), 64, sha256Hex(payload)) != 0) return corrupt();
-  uint64_t spirvBytes = 0;
-  std::memcpy(&spirvBytes, payload.data(), 8);
-  if (spirvBytes % 4 != 0 || spirvBytes > payload.size() - 8) return corrupt();
+  std::string_view payload;
+  const EntryCheck check = checkEntry(file, key, payload);
+  if (check == EntryCheck::OtherVersion) return std::nullopt;  // compiled again and replaced
+  if (check == EntryCheck::Corrupt) return corrupt();
+  std::optional<std::vector<uint32_t>> spirv = payloadSpirv(payload);
+  if (!spirv) return corrupt();
   Entry entry;
-  entry.spirv.resize(spirvBytes / 4);
-  std::memcpy(entry.spirv.data(), payload.data() + 8, spirvBytes);
+  entry.spirv = std::move(*spirv);
+  const uint64_t spirvBytes = entry.spirv.size() * 4;
   // Then the reflection's size, the reflection, the source digest and the warnings.
   std::string_view rest = payload.substr(8 + spirvBytes);
   uint64_t reflectionBytes = 0;
@@ -96,6 +116,16 @@ std::optional<CompileCache::Entry> CompileCache::load(const std::string& key, bo
   if (!warnings) return corrupt();
   entry.warnings = std::move(*warnings);
   return entry;
+}
+
+std::optional<std::vector<uint32_t>> CompileCache::loadSpirv(const std::string& key) const {
+  std::error_code absent;
+  if (!std::filesystem::exists(pathOf(key), absent)) return std::nullopt;
+  DiagnosticList unreadable;
+  const std::optional<std::string> bytes = readSourceFile(pathOf(key), unreadable, kMaxEntryBytes);
+  std::string_view payload;
+  if (!bytes || checkEntry(*bytes, key, payload) != EntryCheck::Valid) return std::nullopt;
+  return payloadSpirv(payload);
 }
 
 void CompileCache::store(const std::string& key, const Entry& entry) {

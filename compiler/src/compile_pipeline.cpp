@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "prism/compiler/build_record.h"
 #include "prism/compiler/build_stamp.h"
 #include "prism/compiler/parallel.h"
 #include "prism/compiler/pipeline/assemble_manifest.h"
@@ -73,6 +74,7 @@ struct PreparedShader {
   std::optional<pipeline::ExpandedShader> shader;
   std::vector<pipeline::StageJob> jobs;
   std::vector<std::optional<std::string>> preprocessed;
+  size_t textsPreprocessed = 0;
   pipeline::DedupedPrograms deduped;
   std::optional<pipeline::CompileProgramsInputs> inputs;
 };
@@ -87,8 +89,8 @@ std::unique_ptr<PreparedShader> prepareShader(const std::string& path, const Com
   prepared->shader = parseAndExpand(path, options, prepared->files, diagnostics);
   if (!prepared->shader) return nullptr;
   prepared->jobs = planStageJobs(*prepared->shader, options);
-  prepared->preprocessed =
-      preprocessStages({*prepared->shader, prepared->jobs, path, options.includes, threads}, prepared->files, diagnostics);
+  prepared->preprocessed = preprocessStages({*prepared->shader, prepared->jobs, path, options.includes, threads},
+                                            prepared->files, diagnostics, &prepared->textsPreprocessed);
   if (diagnostics.hasErrors()) return nullptr;
   prepared->deduped = dedupePrograms(*prepared->shader, prepared->jobs, prepared->preprocessed, options);
   // Only each program's first job's text is compiled (or quoted in a message):
@@ -111,6 +113,7 @@ std::optional<CompiledShader> finishShader(PreparedShader& prepared, const pipel
   CompiledShader out;
   out.stats.stagePrograms = prepared.jobs.size();
   out.stats.uniqueStagePrograms = prepared.deduped.programs.size();
+  out.stats.preprocessed = prepared.textsPreprocessed;
   countPrograms(compiled, out.stats);
   if (options.shard) {
     keepSource(*prepared.shader, out);
@@ -134,6 +137,8 @@ std::optional<CompiledShader> finishShader(PreparedShader& prepared, const pipel
     out.blobs[hash] = blob.spirv;
     out.stats.bytes += blob.spirv.size() * 4;
   }
+  for (size_t u = 0; u < compiled.programs.size(); ++u)
+    if (compiled.programs[u].result) out.blobKeys.emplace(compiled.programs[u].hash, prepared.deduped.programs[u].key);
   for (const LinkedPass& pass : linked) out.stats.variants += pass.variants.size();
   out.stats.blobs = out.blobs.size();
   out.dependencies = buildInputs(prepared.files, options);
@@ -169,8 +174,12 @@ std::optional<CompiledShader> expandShaderFile(const std::string& path, const Co
   return out;
 }
 
-bool writeCompiledShader(const CompiledShader& shader, const std::string& outputDirectory,
-                         DiagnosticList& diagnostics) {
+namespace {
+
+// Blobs, extra files and, last, the manifest's text, each atomically.
+bool writeOutputs(const std::map<std::string, std::vector<uint32_t>>& blobs,
+                  const std::map<std::string, std::string>& extraFiles, const std::string& manifestFile,
+                  const std::string& manifestText, const std::string& outputDirectory, DiagnosticList& diagnostics) {
   std::error_code error;
   fs::create_directories(fs::path(outputDirectory) / "blobs", error);
   const SourceLocation at{outputDirectory, 0, 0};
@@ -181,13 +190,62 @@ bool writeCompiledShader(const CompiledShader& shader, const std::string& output
   auto write = [&](const std::string& relative, std::string_view content) {
     return writeFileAtomically((fs::path(outputDirectory) / relative).string(), content, at, diagnostics);
   };
-  for (const auto& [hash, spirv] : shader.blobs)
+  for (const auto& [hash, spirv] : blobs)
     if (!write(manifest::blobFileName(hash), pipeline::spirvBytes(spirv))) return false;
-  for (const auto& [relative, text] : shader.extraFiles)
+  for (const auto& [relative, text] : extraFiles)
     if (!write(relative, text)) return false;
   // The manifest goes last: once it is there, everything it names is too.
-  return write(manifestFileName(shader.manifest.source), manifest::manifestText(shader.manifest));
+  return write(manifestFile, manifestText);
 }
+
+}  // namespace
+
+bool writeCompiledShader(const CompiledShader& shader, const std::string& outputDirectory,
+                         DiagnosticList& diagnostics) {
+  return writeOutputs(shader.blobs, shader.extraFiles, manifestFileName(shader.manifest.source),
+                      manifest::manifestText(shader.manifest), outputDirectory, diagnostics);
+}
+
+namespace {
+
+// The outputs of a build whose record is current, written from the cache
+// with its stamp: nullopt when the record cannot serve (the normal build
+// then runs), else the result, unset after an error or when -Werror fails
+// the recorded warnings.
+std::optional<std::optional<BuildResult>> buildFromRecord(const std::string& recordPath, const std::string& stampPath,
+                                                          const CompileOptions& options,
+                                                          const std::string& outputDirectory,
+                                                          DiagnosticList& diagnostics) {
+  const Clock::time_point start = Clock::now();
+  std::optional<RecordedBuild> recorded = recordedBuild(recordPath, CompileCache(*options.cacheDirectory));
+  if (!recorded) return std::nullopt;
+  CompiledShader outputs;
+  outputs.blobs = std::move(recorded->blobs);
+  if (!options.emit.empty()) {
+    // SPIRV-Cross once more: the same blobs give the same sources.
+    std::map<std::string, CompileCache::Entry> entries;
+    for (const auto& [hash, spirv] : outputs.blobs) entries[hash].spirv = spirv;
+    DiagnosticList emitProblems;
+    outputs.extraFiles = pipeline::emitSources(entries, options.emit, {recordPath, 0, 0}, emitProblems);
+    if (emitProblems.hasErrors()) return std::nullopt;
+  }
+  for (const Diagnostic& warning : recorded->warnings) diagnostics.add(warning);
+  // -Werror fails a build with recorded warnings as it failed the build that made them.
+  if (options.warningsAsErrors && !recorded->warnings.empty()) return std::optional<BuildResult>();
+  if (!writeOutputs(outputs.blobs, outputs.extraFiles, recorded->manifestFile, recorded->manifestText,
+                    outputDirectory, diagnostics))
+    return std::optional<BuildResult>();
+  writeBuildStamp(stampPath, recorded->inputs, outputDirectory,
+                  writtenOutputs(outputs, recorded->manifestFile, recorded->manifestText), recorded->warnings);
+  BuildResult result;
+  result.fromRecord = true;
+  result.stats = recorded->stats;
+  result.dependencies = std::move(recorded->dependencies);
+  result.stats.seconds = secondsSince(start);
+  return std::optional<BuildResult>(std::move(result));
+}
+
+}  // namespace
 
 std::vector<ShaderBuild> buildShaders(const std::vector<std::string>& paths, const CompileOptions& options,
                                       const std::string& outputDirectory) {
@@ -200,7 +258,7 @@ std::vector<ShaderBuild> buildShaders(const std::vector<std::string>& paths, con
   const unsigned threadsPerShader = std::max(1u, threads / shadersAtOnce);
   std::vector<ShaderBuild> builds(paths.size());
   std::vector<std::unique_ptr<PreparedShader>> prepared(paths.size());
-  std::vector<std::string> stampPaths(paths.size());
+  std::vector<std::string> stampPaths(paths.size()), recordPaths(paths.size());
   parallelFor(paths.size(), shadersAtOnce, [&](size_t i) {
     const Clock::time_point start = Clock::now();
     builds[i].path = paths[i];
@@ -215,6 +273,12 @@ std::vector<ShaderBuild> buildShaders(const std::vector<std::string>& paths, con
         result.dependencies = std::move(stamped->dependencies);
         result.stats.seconds = secondsSince(start);
         builds[i].result = std::move(result);
+        return;
+      }
+      recordPaths[i] = buildRecordPath(*options.cacheDirectory, paths[i], options);
+      if (auto fromRecord = buildFromRecord(recordPaths[i], stampPaths[i], options, outputDirectory,
+                                            builds[i].diagnostics)) {
+        builds[i].result = std::move(*fromRecord);
         return;
       }
     }
@@ -238,9 +302,17 @@ std::vector<ShaderBuild> buildShaders(const std::vector<std::string>& paths, con
     // -Werror: a build with warnings fails as one with errors does, before it writes anything.
     if (!shader || (options.warningsAsErrors && !warnings.empty())) return;
     if (!options.shard) {
-      if (!writeCompiledShader(*shader, outputDirectory, diagnostics)) return;
-      const std::string manifestPath = (fs::path(outputDirectory) / manifestFileName(paths[i])).string();
-      if (!stampPaths[i].empty()) writeBuildStamp(stampPaths[i], *shader, manifestPath, warnings);
+      const std::string manifestFile = manifestFileName(shader->manifest.source);
+      const std::string manifestText = manifest::manifestText(shader->manifest);
+      if (!writeOutputs(shader->blobs, shader->extraFiles, manifestFile, manifestText, outputDirectory, diagnostics))
+        return;
+      if (!stampPaths[i].empty()) {
+        // The files read, hashed once for the stamp of this folder and the record for any other.
+        const nlohmann::ordered_json inputs = buildInputRecords(shader->dependencies);
+        writeBuildStamp(stampPaths[i], inputs, outputDirectory, writtenOutputs(*shader, manifestFile, manifestText),
+                        warnings);
+        writeBuildRecord(recordPaths[i], inputs, *shader, manifestFile, manifestText, warnings);
+      }
     }
     BuildResult result;
     result.stats = shader->stats;

@@ -1,5 +1,6 @@
 // Dependency files: Make's escaping, and `prism compile --depfile` on a full
-// build and on a no-op one (whose list comes from the stamp).
+// build, on a no-op one (whose list comes from the stamp) and on one into a
+// new folder (whose list comes from the build record).
 
 #include <gtest/gtest.h>
 
@@ -41,6 +42,15 @@ TEST(Depfile, CompileWritesEveryFileReadOnAFullAndANoOpBuild) {
     EXPECT_EQ(r.out.find("up to date") != std::string::npos, std::string(build) == "no-op") << r.out;
     EXPECT_EQ(readFileOrEmpty(depfile), expected) << build;
   }
+  // Into a new folder, from the build record: the files it recorded.
+  const std::string depfile = work.str() + "/record.d";
+  const auto r = runPrism({"compile", "tests/fixtures/compile/includes.shader", "-I", "tests/fixtures/compile/extra",
+                           "-o", work.str() + "/new dir", "--cache", cache, "--depfile", depfile});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("build record"), std::string::npos) << r.out;
+  std::string fromRecord = expected;
+  fromRecord.replace(fromRecord.find("/out\\ dir/"), 10, "/new\\ dir/");
+  EXPECT_EQ(readFileOrEmpty(depfile), fromRecord);
 }
 
 TEST(Depfile, NeedsExactlyOneInput) {

@@ -127,10 +127,15 @@ TEST(DiagnosticsOutput, WarningsOfCachedProgramsAreShownAgain) {
   const std::string cache = outputDir() + "-cache";
   const std::string shader = kFixtures + "hlsl-warning.shader";
   const auto first = runPrism({"compile", "--cache", cache, shader, "-o", outputDir() + "/a"});
+  // From the cache's programs (the build records removed), then from the record the build wrote.
+  std::filesystem::remove_all(cache + "/records");
   const auto second = runPrism({"compile", "--cache", cache, shader, "-o", outputDir() + "/b"});
   EXPECT_NE(second.out.find("from cache"), std::string::npos) << second.out;
   EXPECT_EQ(second.err, first.err);
   EXPECT_NE(second.err.find("warning: 'unknownattr'"), std::string::npos);
+  const auto third = runPrism({"compile", "--cache", cache, shader, "-o", outputDir() + "/c"});
+  EXPECT_NE(third.out.find("from the cache's build record"), std::string::npos) << third.out;
+  EXPECT_EQ(third.err, first.err);
   std::filesystem::remove_all(cache);
   std::filesystem::remove_all(outputDir());
 }

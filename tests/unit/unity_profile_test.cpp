@@ -266,7 +266,10 @@ TEST(CliProfiles, DefinesChangeTheResultAndTheCacheKey) {
   const auto [tinted, tintedBlob] = build({"-DTINT=0.5"}, "tinted");
   EXPECT_EQ(tinted["cacheHits"], 0);  // not even the vertex stage, which reads no TINT: the key names the -D
   EXPECT_NE(tintedBlob, plainBlob);
+  // Without the build records, which would write the outputs without looking up any program.
+  std::filesystem::remove_all(cache + "/records");
   const auto [again, againBlob] = build({"-DTINT=0.5"}, "again");
+  EXPECT_EQ(again["fromRecord"], false);
   EXPECT_EQ(again["cacheHits"], 2);
   EXPECT_EQ(againBlob, tintedBlob);
   // -U of a profile macro changes the program too; the tier as well.

@@ -13,7 +13,7 @@
 namespace prism::pipeline {
 
 std::vector<std::optional<std::string>> preprocessStages(const PreprocessInputs& inputs, SourceFileCache& files,
-                                                         DiagnosticList& diagnostics) {
+                                                         DiagnosticList& diagnostics, size_t* textsPreprocessed) {
   // The expansion bound once per program (the variants' defines are keywords
   // set to 1, which change nothing it counts), before glslang sees any of them.
   std::map<size_t, bool> withinBound;
@@ -37,6 +37,10 @@ std::vector<std::optional<std::string>> preprocessStages(const PreprocessInputs&
     groupOf[i] = it->second;
   }
   std::vector<std::optional<std::string>> texts(firstOfGroup.size());
+  if (textsPreprocessed) {
+    *textsPreprocessed = 0;
+    for (size_t first : firstOfGroup) *textsPreprocessed += withinBound.at(inputs.jobs[first].key.pass) ? 1 : 0;
+  }
   std::vector<DiagnosticList> problems(firstOfGroup.size());
   parallelFor(firstOfGroup.size(), inputs.threads, [&](size_t g) {
     const StageJob& job = inputs.jobs[firstOfGroup[g]];

@@ -6,17 +6,21 @@
 // warnings are shown again); a file whose size and time are unchanged is not
 // hashed again. An unreadable or stale stamp only means a full build.
 
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "prism/compiler/compile_options.h"
 #include "prism/compiler/compile_pipeline.h"
 
 namespace prism {
 
-// CACHE/stamps/<hash of everything besides the files read that decides the outputs>.json
+// CACHE/stamps/<hash of everything besides the files read that decides the
+// outputs, and the output folder>.json
 std::string buildStampPath(const std::string& cacheDirectory, const std::string& shaderPath,
                            const CompileOptions& options, const std::string& outputDirectory);
 
@@ -29,8 +33,19 @@ struct StampedBuild {
 // nullopt when there is no stamp, it cannot be read, or anything changed.
 std::optional<StampedBuild> upToDateBuild(const std::string& stampPath, const std::string& outputDirectory);
 
-// Best effort, like the cache: a stamp that cannot be written only costs a rebuild.
-void writeBuildStamp(const std::string& stampPath, const CompiledShader& compiled, const std::string& manifestPath,
+// The files a build read, each with its SHA-256, size and modification time:
+// {"PATH": {"sha256", "size", "modified"}, ...}, as stamps and build records keep them.
+nlohmann::ordered_json buildInputRecords(const std::set<std::string>& files);
+
+// What a build wrote into its output folder: each file, relative to the
+// folder, with the SHA-256 of its bytes.
+std::map<std::string, std::string> writtenOutputs(const CompiledShader& compiled, const std::string& manifestFile,
+                                                  const std::string& manifestText);
+
+// Best effort, like the cache: a stamp that cannot be written only costs a
+// rebuild. `inputs` as buildInputRecords gives them.
+void writeBuildStamp(const std::string& stampPath, const nlohmann::ordered_json& inputs,
+                     const std::string& outputDirectory, const std::map<std::string, std::string>& outputs,
                      const std::vector<Diagnostic>& warnings);
 
 }  // namespace prism

@@ -36,6 +36,11 @@ class CompileCache {
 
   // `corruptFound`, when given, is set when the entry failed its check.
   std::optional<Entry> load(const std::string& key, bool* corruptFound = nullptr);
+  // Only the SPIR-V of the entry under `key`, checked as load checks the whole
+  // entry, without reading its reflection (a build record names the blobs it
+  // needs by their programs' keys). Nothing is counted or removed: whoever
+  // finds nothing here loads the program and finds out why.
+  std::optional<std::vector<uint32_t>> loadSpirv(const std::string& key) const;
   // Best effort: a cache that cannot be written only costs time.
   void store(const std::string& key, const Entry& entry);
 

@@ -43,6 +43,7 @@ struct CompileStats {
   size_t strippedVariants = 0;     // left out by CompileOptions::keepOnly
   size_t stagePrograms = 0;        // variants x stages
   size_t uniqueStagePrograms = 0;  // after dedupe of preprocessed text
+  size_t preprocessed = 0;         // stage texts glslang preprocessed (jobs with the same defines share one)
   size_t compiled = 0;
   size_t cacheHits = 0;            // local or remote
   size_t remoteHits = 0;           // of cacheHits, from the remote cache
@@ -60,6 +61,7 @@ struct CompiledShader {
   manifest::Manifest manifest;
   std::map<std::string, std::vector<uint32_t>> blobs;  // by hash
   std::map<std::string, std::string> extraFiles;       // "blobs/<hash>.glsl" -> text
+  std::map<std::string, std::string> blobKeys;         // blob hash -> the cache key of a program that gave it
   std::set<std::string> dependencies;                  // the .shader file and every file it includes
   CompileStats stats;
 };
@@ -80,14 +82,17 @@ bool writeCompiledShader(const CompiledShader& shader, const std::string& output
 struct BuildResult {
   CompileStats stats;
   bool upToDate = false;                // nothing needed doing
+  bool fromRecord = false;              // written from the build record (build_record.h): nothing preprocessed
   std::set<std::string> dependencies;   // the .shader file and every file it includes
 };
 
 // compileShader + writeCompiledShader, skipped when the outputs in
 // `outputDirectory` are already those of these inputs: with a cache, a stamp
 // records the SHA-256 of every file the last build read and of the manifest it
-// wrote; when all still match, the build is a no-op. (A new file that would
-// shadow an include on the search path is not noticed; use --no-cache.)
+// wrote; when all still match, the build is a no-op. Without a current stamp,
+// a current build record (build_record.h) writes the outputs from the cache
+// without preprocessing. (A new file that would shadow an include on the
+// search path is not noticed; use --no-cache.)
 // One shader's part of buildShaders: its result, or nullopt with its errors.
 struct ShaderBuild {
   std::string path;
@@ -99,7 +104,7 @@ struct ShaderBuild {
 // preprocessed, then the unique programs of all of them are compiled by one
 // pool of threads (compileProgramsTogether), so the pool never drains between
 // shaders; then each is linked and written. With --shard nothing is written
-// and no stamp is read or written: the programs go into the caches.
+// and no stamp or record is read or written: the programs go into the caches.
 std::vector<ShaderBuild> buildShaders(const std::vector<std::string>& paths, const CompileOptions& options,
                                       const std::string& outputDirectory);
 

@@ -26,7 +26,9 @@ struct PreprocessInputs {
 };
 
 // Per job, its preprocessed text; nullopt where preprocessing failed.
+// `textsPreprocessed`, when given, gets how many texts glslang preprocessed.
 std::vector<std::optional<std::string>> preprocessStages(const PreprocessInputs& inputs, SourceFileCache& files,
-                                                         DiagnosticList& diagnostics);
+                                                         DiagnosticList& diagnostics,
+                                                         size_t* textsPreprocessed = nullptr);
 
 }  // namespace prism::pipeline
