@@ -1,9 +1,9 @@
 #pragma once
 // The build record: what a build of a shader wrote, kept in the cache under
 // everything that decides its outputs except the output folder, so that a
-// build into a new folder (a clean build tree, another checkout's, a second
-// configuration's) whose inputs are unchanged writes the same outputs from the
-// cache, without parsing, preprocessing or looking up any program. It records,
+// build into a new folder (a clean build tree, a second target's folder) whose
+// inputs are unchanged writes the same outputs from the cache, without
+// parsing, preprocessing or looking up any program. It records,
 // as the build stamp does, every file the build read with its size,
 // modification time and SHA-256, and its warnings; then the manifest's text and,
 // per blob, the cache key of a program that gave it (the blob's bytes come from
