@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Where the time of a warm `prism compile` goes, on the large set:
 #   - `prism variants` on every file (parse + expand: the floor of any rebuild)
-#   - the no-op rebuild (stamp current) and the warm-cache rebuild (stamp missed,
-#     every program a cache hit), -j1 so the profile adds up
+#   - the no-op rebuild (stamp current), the warm-cache rebuild into a new folder
+#     (stamp missed: from the build record) and the same without the build records
+#     (every program a cache hit), -j1 so the profile adds up
 #   - with perf (if it works here): inclusive share of the pipeline's steps
 #
 # usage: bench/compile/profile_warm.sh [--work DIR] [--shaders N]
@@ -44,8 +45,10 @@ t "cold: prism compile -j2, empty cache" "$P" compile -j2 --cache "$work/cache" 
 t "prism variants (parse + expand + included pragmas)" "$P" variants "${files[@]}"
 t "no-op: same cache and output (stamp current), -j2" "$P" compile -j2 --cache "$work/cache" -o "$work/out" "${files[@]}"
 t "no-op, -j1" "$P" compile -j1 --cache "$work/cache" -o "$work/out" "${files[@]}"
-t "warm cache, new output folder (stamp missed), -j2" "$P" compile -j2 --cache "$work/cache" -o "$work/out-a" "${files[@]}"
-t "warm cache, new output folder (stamp missed), -j1" "$P" compile -j1 --cache "$work/cache" -o "$work/out-b" "${files[@]}"
+t "warm cache, new output folder (from the build record), -j2" "$P" compile -j2 --cache "$work/cache" -o "$work/out-a" "${files[@]}"
+t "warm cache, new output folder (from the build record), -j1" "$P" compile -j1 --cache "$work/cache" -o "$work/out-b" "${files[@]}"
+t "the same, build records removed (every program a cache hit), -j2" \
+  bash -c 'rm -rf "$1/cache/records" && "$2" compile -j2 --cache "$1/cache" -o "$1/out-d" "${@:3}"' _ "$work" "$P" "${files[@]}"
 t "warm cache, same files spelled relative (cd set; *.shader), -j2" \
   bash -c 'cd "$1/set" && "$2" compile -j2 --cache "$1/cache" -o "$1/out-c" --json *.shader >"$1/relative.json" 2>/dev/null' _ "$work" "$P"
 jq -r '"  (relative spelling: \([.shaders[].compiled] | add) compiled, \([.shaders[].cacheHits] | add) cache hits: the cache key holds the path as spelled)"' "$work/relative.json"
@@ -64,5 +67,5 @@ profile() {  # TITLE OUTDIR
     grep -E $'\t(prism::compileShader$|prism::preprocessStage|glslang::TShader::preprocess|prism::CompileCache::load|prism::CompileCache::store|prism::Sha256::block|prism::writeCompiledShader$|prism::buildShader$|prism::writeFileAtomically|prism::IncludeResolver::resolve|prism::shaderlab::parseShaderLab|prism::expandShaderVariants|prism::manifestJson|prism::.*fileSha|prism::compileStage|prism::optimizeSpirv|nlohmann.*parser.*parse\\(|prism::reflectionFromJson)' |
     cut -c1-120 | awk -F'\t' '{ printf "%8s  %s\n", $1, $3 }' | sort -t% -k1 -gr | uniq
 }
-profile "warm cache, stamp missed" "$work/out-e"
+profile "warm cache, stamp missed (from the build record)" "$work/out-e"
 profile "no-op, stamp current" "$work/out"

@@ -5,7 +5,8 @@
 #   (a) the by-hand baseline (baseline.sh) on the large set: sequential, and with xargs -P JOBS
 #   (b) prism compile cold: --cache to a fresh empty folder, -j JOBS      (3 runs, median)
 #   (c) warm no-op rebuild: same cache, same output                         (3 runs, median)
-#   (c2) warm cache, new output folder: every program a cache hit, no stamp (3 runs, median)
+#   (c2) warm cache, new output folder: no stamp, the outputs from the build record (3 runs, median)
+#   (c3) the same with the build records removed: every program a cache hit (3 runs, median)
 #   (d) LargeSetCommon.cginc touched / given a comment (same lines, one more line) / a line of code:
 #       the rebuild's --json stats (compiled vs cacheHits per shader)
 #   (e) ideal = compileSeconds / JOBS against the cold wall time
@@ -43,7 +44,7 @@ while [[ $# -gt 0 ]]; do
     --shaders) shaders="$2"; shift 2 ;;
     --no-parallel-baseline) parallel_baseline=0; shift ;;
     --wait-quiet) wait_quiet="$2"; shift 2 ;;
-    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,28p' "$0"; exit 0 ;;
     *) echo "run.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
@@ -152,6 +153,18 @@ for r in $(seq 1 "$repeats"); do
   prism_run "large-warmcache-$r" "$work/cache-$repeats" "$work/out-new-$r" "${large[@]}"
   wcache_walls+=("$WALL") wcache_cpus+=("$CPU_S") wcache_other+=("$OTHER_S")
   [[ "$(stat_sum compiled "large-warmcache-$r")" == 0 ]] || { echo "run.sh: warm-cache run compiled something" >&2; exit 1; }
+  [[ "$(jq '[.[] | select(.fromRecord != true)] | length' "$raw/large-warmcache-$r.stats.json")" == 0 ]] ||
+    { echo "run.sh: a warm-cache run did not write from the build record" >&2; exit 1; }
+  [[ "$(stat_sum preprocessed "large-warmcache-$r")" == 0 ]] || { echo "run.sh: warm-cache run preprocessed something" >&2; exit 1; }
+  diff -r "$work/out-$repeats" "$work/out-new-$r" >/dev/null || { echo "run.sh: the build record wrote other bytes" >&2; exit 1; }
+done
+nocord_walls=() nocord_cpus=() nocord_other=()
+for r in $(seq 1 "$repeats"); do
+  log "prism warm cache, new output folder, build records removed, run $r/$repeats"
+  rm -rf "$work/cache-$repeats/records"
+  prism_run "large-norecord-$r" "$work/cache-$repeats" "$work/out-norecord-$r" "${large[@]}"
+  nocord_walls+=("$WALL") nocord_cpus+=("$CPU_S") nocord_other+=("$OTHER_S")
+  [[ "$(stat_sum compiled "large-norecord-$r")" == 0 ]] || { echo "run.sh: a run without records compiled something" >&2; exit 1; }
 done
 variants=$(stat_sum variants large-cold-1)
 stage_programs=$(stat_sum stagePrograms large-cold-1)
@@ -295,6 +308,7 @@ cold=$(median "${cold_walls[@]}")
 warm=$(median "${warm_walls[@]}")
 cs=$(median "${cold_cs[@]}" | awk '{ printf "%.2f", $1 }')
 wcache=$(median "${wcache_walls[@]}")
+nocord=$(median "${nocord_walls[@]}")
 ideal=$(awk -v c="$cs" -v j="$jobs" 'BEGIN { printf "%.2f", c / j }')
 rss=$(median "${cold_rss[@]}")
 wrss=$(median "${warm_rss[@]}")
@@ -303,6 +317,7 @@ twarm=$(median "${tut_warm[@]}")
 twcache=$(median "${tut_wcache[@]}")
 target_cold=$(awk -v b="$base_seq" -v c="$cold" 'BEGIN { print (b / c >= 20) ? "met" : "MISSED" }')
 target_warm=$(awk -v w="$warm" -v c="$cold" 'BEGIN { print (w / c < 0.05) ? "met" : "MISSED" }')
+target_wcache=$(awk -v w="$wcache" -v c="$cold" 'BEGIN { print (w / c <= 0.05) ? "met" : "MISSED" }')
 load_end=$(cut -d' ' -f1-3 /proc/loadavg)
 load_max=$(awk 'BEGIN { m = 0 } $2 > m { m = $2 } END { print m }' "$raw/load.log")
 cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
@@ -315,7 +330,7 @@ cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
   echo "Machine: $(nproc) cores ($cpu), $(date -u +%Y-%m-%d). Load average $load_start before the run, $load_end after,"
   echo "at most $load_max during it (the benchmark itself accounts for about $jobs); prism's CPU use in the cold runs: ${cold_cpu[*]}."
   echo "Prism runs with \`-j $jobs\`; times are wall-clock seconds,"
-  echo "prism numbers the median of $repeats runs (all runs: cold ${cold_walls[*]}; warm ${warm_walls[*]}; warm cache ${wcache_walls[*]})."
+  echo "prism numbers the median of $repeats runs (all runs: cold ${cold_walls[*]}; warm ${warm_walls[*]}; warm cache ${wcache_walls[*]}; without records ${nocord_walls[*]})."
   echo
   echo "Large set: $shaders shaders ($includers of them include LargeSetCommon.cginc), $variants variants, $stage_programs stage programs,"
   echo "$unique_programs unique after dedupe, $blobs distinct SPIR-V blobs. The baseline compiles the same $variants variants"
@@ -327,7 +342,8 @@ cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
   [[ -n "$base_par" ]] && echo "| (a) baseline, \`xargs -P $jobs\` | $base_par s | $base_par_cpu s | $base_par_other s | $(ratio "$base_par" "$cold")x slower |"
   echo "| (b) \`prism compile\` cold (empty cache, -j $jobs) | $cold s | $(median "${cold_cpus[@]}") s | $(median "${cold_other[@]}") s | 1x |"
   echo "| (c) \`prism compile\` warm no-op (same cache, same output) | $warm s | $(median "${warm_cpus[@]}") s | $(median "${warm_other[@]}") s | $(pct "$warm" "$cold") of cold |"
-  echo "| (c2) \`prism compile\` warm cache, new output folder (all cache hits, no stamp) | $wcache s | $(median "${wcache_cpus[@]}") s | $(median "${wcache_other[@]}") s | $(pct "$wcache" "$cold") of cold |"
+  echo "| (c2) \`prism compile\` warm cache, new output folder (no stamp: from the build record, nothing preprocessed) | $wcache s | $(median "${wcache_cpus[@]}") s | $(median "${wcache_other[@]}") s | $(pct "$wcache" "$cold") of cold |"
+  echo "| (c3) the same with the build records removed (every program a cache hit) | $nocord s | $(median "${nocord_cpus[@]}") s | $(median "${nocord_other[@]}") s | $(pct "$nocord" "$cold") of cold |"
   echo "| (e) ideal: compileSeconds $cs s / $jobs cores | $ideal s | | | cold is $(ratio "$cold" "$ideal")x the ideal |"
   echo "| floor: \`prism --help\` (process start, same timing harness) | $floor s | | | $(pct "$floor" "$cold") of cold |"
   echo "| (f) peak RSS, cold run | $((rss / 1024)) MiB | | | (warm no-op: $((wrss / 1024)) MiB) |"
@@ -336,7 +352,8 @@ cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
   echo "Other processes' CPU: the machine's busy CPU seconds (/proc/stat) during the command minus its own."
   echo
   echo "Targets: cold >= 20x faster than the sequential baseline: **$target_cold** ($(ratio "$base_seq" "$cold")x);"
-  echo "warm no-op < 5% of cold: **$target_warm** ($(pct "$warm" "$cold"))."
+  echo "warm no-op < 5% of cold: **$target_warm** ($(pct "$warm" "$cold"));"
+  echo "warm cache, new output folder <= 5% of cold: **$target_wcache** ($(pct "$wcache" "$cold"))."
   echo
   echo "(d) Rebuilds after editing LargeSetCommon.cginc (warm cache and output; $includers shaders include it, $((shaders - includers)) do not):"
   echo
