@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -13,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "prism/compiler/build_record.h"
+#include "prism/compiler/build_stamp.h"
 #include "prism/compiler/compile_pipeline.h"
 #include "prism/manifest/content_hash.h"
 #include "run_command.h"
@@ -110,6 +112,25 @@ TEST(BuildRecord, ANewOutputFolderIsWrittenFromTheCacheWithoutPreprocessingByteF
   // The build from the record stamped its folder: a no-op there.
   const auto again = compile("warm");
   EXPECT_EQ(again["upToDate"], true);
+}
+
+// A file modified just before a build is recorded without its time (it could
+// change again within the file system's granularity); once it is older, the
+// stamp a build from the record writes has the time, so a no-op there need
+// not hash the file.
+TEST(BuildRecord, TheStampWrittenFromARecordHasTheTimesTheRecordLacked) {
+  Tutorial t;
+  const CompileOptions o = t.options();
+  // A time ahead of the clock is as new as it gets, however long the build takes.
+  fs::last_write_time(t.shader, fs::file_time_type::clock::now() + std::chrono::hours(1));
+  ASSERT_TRUE(t.build("first", o));
+  const auto recorded = nlohmann::json::parse(test::readFileOrEmpty(buildRecordPath(t.cache, t.shader, o)).substr(65));
+  ASSERT_FALSE(recorded["inputs"][t.shader].contains("modified"));
+  fs::last_write_time(t.shader, fs::file_time_type::clock::now() - std::chrono::hours(1));
+  ASSERT_TRUE(t.build("second", o)->fromRecord);
+  const auto stamp = nlohmann::json::parse(test::readFileOrEmpty(buildStampPath(t.cache, t.shader, o, t.out("second"))));
+  EXPECT_TRUE(stamp["inputs"][t.shader].contains("modified")) << stamp["inputs"][t.shader];
+  EXPECT_TRUE(t.build("second", o)->upToDate);
 }
 
 TEST(BuildRecord, EmittedSourcesComeOutTheSame) {
