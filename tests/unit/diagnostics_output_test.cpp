@@ -114,7 +114,7 @@ TEST(DiagnosticsOutput, AnUpToDateBuildShowsItsWarningsAgainAndWerrorFailsIt) {
   EXPECT_EQ(strict.err, asError);
   EXPECT_EQ(strict.out, "");
   EXPECT_EQ(prism::test::readFileOrEmpty(manifest), before);
-  // Into a new folder, with every program in the cache: still nothing written.
+  // Into a new folder, from the build record (which keeps the warnings too): still nothing written.
   const auto cached = runPrism({"compile", "--cache", cache, "-Werror", shader, "-o", outputDir() + "/new"});
   EXPECT_EQ(cached.exitCode, 1);
   EXPECT_EQ(cached.err, asError);
