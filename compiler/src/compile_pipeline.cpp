@@ -61,6 +61,16 @@ std::set<std::string> buildInputs(const SourceFileCache& files, const CompileOpt
   return inputs;
 }
 
+// buildInputs as stamps and records keep them: each source as it was read, and the collections.
+nlohmann::ordered_json buildInputRecordsOf(const SourceFileCache& files, const CompileOptions& options) {
+  nlohmann::ordered_json records = files.readRecords();
+  const std::set<std::string> collections(options.keepOnlyFiles.begin(), options.keepOnlyFiles.end());
+  const nlohmann::ordered_json collectionRecords = buildInputRecords(collections);
+  for (const auto& [path, record] : collectionRecords.items())
+    if (!records.contains(path)) records[path] = record;
+  return records;
+}
+
 }  // namespace
 
 namespace {
@@ -297,6 +307,8 @@ std::vector<ShaderBuild> buildShaders(const std::vector<std::string>& paths, con
     const size_t i = preparedIndex[k];
     DiagnosticList& diagnostics = builds[i].diagnostics;
     auto shader = finishShader(*prepared[i], compiled[k], options, diagnostics);
+    const nlohmann::ordered_json inputs =
+        stampPaths[i].empty() ? nlohmann::ordered_json() : buildInputRecordsOf(prepared[i]->files, options);
     prepared[i].reset();
     const std::vector<Diagnostic> warnings = warningsSince(diagnostics, 0);
     // -Werror: a build with warnings fails as one with errors does, before it writes anything.
@@ -307,8 +319,7 @@ std::vector<ShaderBuild> buildShaders(const std::vector<std::string>& paths, con
       if (!writeOutputs(shader->blobs, shader->extraFiles, manifestFile, manifestText, outputDirectory, diagnostics))
         return;
       if (!stampPaths[i].empty()) {
-        // The files read, hashed once for the stamp of this folder and the record for any other.
-        const nlohmann::ordered_json inputs = buildInputRecords(shader->dependencies);
+        // The files read, as they were read: the stamp of this folder and the record for any other.
         writeBuildStamp(stampPaths[i], inputs, outputDirectory, writtenOutputs(*shader, manifestFile, manifestText),
                         warnings);
         writeBuildRecord(recordPaths[i], inputs, *shader, manifestFile, manifestText, warnings);

@@ -13,21 +13,6 @@ namespace fs = std::filesystem;
 namespace prism {
 namespace {
 
-// A file's size and modification time, in nanoseconds; nullopt when it is not a regular file.
-struct FileTimes {
-  uintmax_t size = 0;
-  int64_t modified = 0;
-};
-std::optional<FileTimes> fileTimes(const std::string& path) {
-  std::error_code error;
-  const fs::file_status status = fs::status(path, error);
-  if (error || !fs::is_regular_file(status)) return std::nullopt;
-  const uintmax_t size = fs::file_size(path, error);
-  const fs::file_time_type time = fs::last_write_time(path, error);
-  if (error) return std::nullopt;
-  return FileTimes{size, std::chrono::duration_cast<std::chrono::nanoseconds>(time.time_since_epoch()).count()};
-}
-
 bool isCurrent(const nlohmann::json& record, const std::string& path) {
   if (!record.is_object() || !record.contains("sha256") || !record["sha256"].is_string()) return false;
   const std::optional<FileTimes> times = fileTimes(path);
@@ -42,6 +27,16 @@ bool isCurrent(const nlohmann::json& record, const std::string& path) {
 
 }  // namespace
 
+std::optional<FileTimes> fileTimes(const std::string& path) {
+  std::error_code error;
+  const fs::file_status status = fs::status(path, error);
+  if (error || !fs::is_regular_file(status)) return std::nullopt;
+  const uintmax_t size = fs::file_size(path, error);
+  const fs::file_time_type time = fs::last_write_time(path, error);
+  if (error) return std::nullopt;
+  return FileTimes{size, std::chrono::duration_cast<std::chrono::nanoseconds>(time.time_since_epoch()).count()};
+}
+
 std::string fileSha(const std::string& path) {
   DiagnosticList unreadable;  // a file that cannot be read is simply not current
   const std::optional<std::string> bytes = readSourceFile(path, unreadable);
@@ -49,8 +44,11 @@ std::string fileSha(const std::string& path) {
 }
 
 nlohmann::ordered_json fileRecord(const std::string& path, const std::string& sha) {
+  return fileRecord(sha, fileTimes(path));
+}
+
+nlohmann::ordered_json fileRecord(const std::string& sha, const std::optional<FileTimes>& times) {
   nlohmann::ordered_json record{{"sha256", sha}};
-  const std::optional<FileTimes> times = fileTimes(path);
   if (!times) return record;
   record["size"] = times->size;
   const int64_t now = std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -61,7 +59,10 @@ nlohmann::ordered_json fileRecord(const std::string& path, const std::string& sh
 
 nlohmann::ordered_json fileRecords(const std::set<std::string>& paths) {
   nlohmann::ordered_json records = nlohmann::ordered_json::object();
-  for (const std::string& path : paths) records[path] = fileRecord(path, fileSha(path));
+  for (const std::string& path : paths) {
+    const std::optional<FileTimes> times = fileTimes(path);  // before reading: an edit meanwhile is a later time
+    records[path] = fileRecord(fileSha(path), times);
+  }
   return records;
 }
 

@@ -1,5 +1,7 @@
 #include "prism/compiler/source_files.h"
 #include "prism/io/source_text.h"
+#include "prism/manifest/content_hash.h"
+#include "file_records.h"
 
 #include <cstdlib>
 #include <filesystem>
@@ -41,19 +43,32 @@ std::shared_ptr<const std::string> SourceFileCache::read(const std::string& path
   }
   DiagnosticList problems;
   std::shared_ptr<const std::string> text;
+  nlohmann::ordered_json record;
+  const std::optional<FileTimes> times = fileTimes(path);  // before reading: an edit meanwhile is a later time
   // Without a byte-order mark, which glslang's preprocessor would take for text, and with lone CRs as LFs.
-  if (std::optional<std::string> content = readSourceFile(path, problems))
+  if (std::optional<std::string> content = readSourceFile(path, problems)) {
+    record = fileRecord(sha256Hex(*content), times);
     text = std::make_shared<const std::string>(
         withLoneCarriageReturnsAsLineFeeds(std::string(withoutByteOrderMark(*content))));
+  }
   std::lock_guard<std::mutex> lock(mutex_);
   if (!text && !problems.empty()) problems_.emplace(path, problems.items().front().message);
-  return files_.emplace(path, text).first->second;
+  const auto [it, added] = files_.emplace(path, text);
+  if (added && text) records_.emplace(path, std::move(record));
+  return it->second;
 }
 
 std::string SourceFileCache::whyUnreadable(const std::string& path) const {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto it = problems_.find(path);
   return it == problems_.end() ? std::string() : it->second;
+}
+
+nlohmann::ordered_json SourceFileCache::readRecords() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  nlohmann::ordered_json records = nlohmann::ordered_json::object();
+  for (const auto& [path, record] : records_) records[path] = record;
+  return records;
 }
 
 std::set<std::string> SourceFileCache::filesRead() const {

@@ -16,6 +16,7 @@
 #include "prism/compiler/build_record.h"
 #include "prism/compiler/build_stamp.h"
 #include "prism/compiler/compile_pipeline.h"
+#include "prism/compiler/source_files.h"
 #include "prism/manifest/content_hash.h"
 #include "run_command.h"
 #include "temp_dir.h"
@@ -131,6 +132,28 @@ TEST(BuildRecord, TheStampWrittenFromARecordHasTheTimesTheRecordLacked) {
   const auto stamp = nlohmann::json::parse(test::readFileOrEmpty(buildStampPath(t.cache, t.shader, o, t.out("second"))));
   EXPECT_TRUE(stamp["inputs"][t.shader].contains("modified")) << stamp["inputs"][t.shader];
   EXPECT_TRUE(t.build("second", o)->upToDate);
+}
+
+// Stamps and records keep each source as it was read, not as it is when the
+// build ends: an edit while a build runs leaves its stamp stale.
+TEST(BuildRecord, ASourceEditedAfterItWasReadMakesTheStampStale) {
+  TempDir work;
+  const std::string file = work.str() + "/a.cginc", out = work.str() + "/out", stamp = work.str() + "/stamp.json";
+  test::writeFile(file, "// as read\n");
+  fs::last_write_time(file, fs::file_time_type::clock::now() - std::chrono::hours(1));
+  SourceFileCache files;
+  ASSERT_TRUE(files.read(file));
+  const nlohmann::ordered_json records = files.readRecords();
+  EXPECT_EQ(records[file]["sha256"], sha256Hex("// as read\n"));
+  EXPECT_TRUE(records[file].contains("modified"));
+  fs::create_directories(out);
+  test::writeFile(out + "/x.manifest.json", "{}");
+  const std::map<std::string, std::string> outputs{{"x.manifest.json", sha256Hex("{}")}};
+  writeBuildStamp(stamp, records, out, outputs, {});
+  EXPECT_TRUE(upToDateBuild(stamp, out));
+  test::writeFile(file, "// as edited meanwhile\n");
+  writeBuildStamp(stamp, records, out, outputs, {});  // written at the end of the build
+  EXPECT_FALSE(upToDateBuild(stamp, out));
 }
 
 TEST(BuildRecord, EmittedSourcesComeOutTheSame) {

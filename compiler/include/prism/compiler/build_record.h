@@ -30,7 +30,7 @@ std::string buildRecordPath(const std::string& cacheDirectory, const std::string
                             const CompileOptions& options);
 
 struct RecordedBuild {
-  nlohmann::ordered_json inputs;       // the files read, as buildInputRecords gives them; all current
+  nlohmann::ordered_json inputs;       // the files read, as the stamp keeps them; all current
   std::set<std::string> dependencies;  // their names
   std::vector<Diagnostic> warnings;    // the build's warnings, each with its notes
   std::string manifestFile;            // NAME.manifest.json
@@ -43,7 +43,7 @@ struct RecordedBuild {
 // in `cache`; nullopt otherwise.
 std::optional<RecordedBuild> recordedBuild(const std::string& recordPath, const CompileCache& cache);
 
-// Best effort, like the stamp. `inputs` as buildInputRecords gives them;
+// Best effort, like the stamp. `inputs` as writeBuildStamp takes them;
 // `compiled.blobKeys` names each blob's program.
 void writeBuildRecord(const std::string& recordPath, const nlohmann::ordered_json& inputs,
                       const CompiledShader& compiled, const std::string& manifestFile,

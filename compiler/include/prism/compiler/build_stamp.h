@@ -33,8 +33,10 @@ struct StampedBuild {
 // nullopt when there is no stamp, it cannot be read, or anything changed.
 std::optional<StampedBuild> upToDateBuild(const std::string& stampPath, const std::string& outputDirectory);
 
-// The files a build read, each with its SHA-256, size and modification time:
-// {"PATH": {"sha256", "size", "modified"}, ...}, as stamps and build records keep them.
+// Files as stamps and build records keep the inputs of a build, each hashed
+// now with its size and modification time: {"PATH": {"sha256", "size",
+// "modified"}, ...}. (The sources a build reads are recorded as it reads them:
+// SourceFileCache::readRecords.)
 nlohmann::ordered_json buildInputRecords(const std::set<std::string>& files);
 
 // What a build wrote into its output folder: each file, relative to the
@@ -43,7 +45,7 @@ std::map<std::string, std::string> writtenOutputs(const CompiledShader& compiled
                                                   const std::string& manifestText);
 
 // Best effort, like the cache: a stamp that cannot be written only costs a
-// rebuild. `inputs` as buildInputRecords gives them.
+// rebuild. `inputs` as buildInputRecords and SourceFileCache::readRecords give them.
 void writeBuildStamp(const std::string& stampPath, const nlohmann::ordered_json& inputs,
                      const std::string& outputDirectory, const std::map<std::string, std::string>& outputs,
                      const std::vector<Diagnostic>& warnings);

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "prism/diagnostics/diagnostic.h"
 #include "prism/io/read_file.h"
 
@@ -37,10 +39,16 @@ class SourceFileCache {
   std::string whyUnreadable(const std::string& path) const;
   // Every file read so far, for dependency files.
   std::set<std::string> filesRead() const;
+  // The same files as build stamps and records keep them: {"PATH": {"sha256",
+  // "size", "modified"}, ...} with the SHA-256 of the bytes read and the size
+  // and time taken just before reading them, so that a stamp vouches for the
+  // text this build used even if the file changes while it runs.
+  nlohmann::ordered_json readRecords() const;
 
  private:
   mutable std::mutex mutex_;
   std::map<std::string, std::shared_ptr<const std::string>> files_;
+  std::map<std::string, nlohmann::ordered_json> records_;
   std::map<std::string, std::string> problems_;
 };
 
