@@ -114,7 +114,7 @@ TEST(DiagnosticsOutput, AnUpToDateBuildShowsItsWarningsAgainAndWerrorFailsIt) {
   EXPECT_EQ(strict.err, asError);
   EXPECT_EQ(strict.out, "");
   EXPECT_EQ(prism::test::readFileOrEmpty(manifest), before);
-  // Into a new folder, with every program in the cache: still nothing written.
+  // Into a new folder, from the build record (which keeps the warnings too): still nothing written.
   const auto cached = runPrism({"compile", "--cache", cache, "-Werror", shader, "-o", outputDir() + "/new"});
   EXPECT_EQ(cached.exitCode, 1);
   EXPECT_EQ(cached.err, asError);
@@ -127,10 +127,15 @@ TEST(DiagnosticsOutput, WarningsOfCachedProgramsAreShownAgain) {
   const std::string cache = outputDir() + "-cache";
   const std::string shader = kFixtures + "hlsl-warning.shader";
   const auto first = runPrism({"compile", "--cache", cache, shader, "-o", outputDir() + "/a"});
+  // From the cache's programs (the build records removed), then from the record the build wrote.
+  std::filesystem::remove_all(cache + "/records");
   const auto second = runPrism({"compile", "--cache", cache, shader, "-o", outputDir() + "/b"});
   EXPECT_NE(second.out.find("from cache"), std::string::npos) << second.out;
   EXPECT_EQ(second.err, first.err);
   EXPECT_NE(second.err.find("warning: 'unknownattr'"), std::string::npos);
+  const auto third = runPrism({"compile", "--cache", cache, shader, "-o", outputDir() + "/c"});
+  EXPECT_NE(third.out.find("from the cache's build record"), std::string::npos) << third.out;
+  EXPECT_EQ(third.err, first.err);
   std::filesystem::remove_all(cache);
   std::filesystem::remove_all(outputDir());
 }

@@ -11,7 +11,7 @@ std::map<std::string, CompileCache::Entry> collectBlobs(const CompiledPrograms& 
   std::map<std::string, CompileCache::Entry> blobs;
   for (const CompiledProgram& program : compiled.programs)
     if (program.result && used.count(program.hash)) blobs.emplace(program.hash, *program.result);
-  for (const auto& [hash, entry] : linked.trimmedVertexBlobs) blobs.emplace(hash, entry);
+  for (const auto& [hash, trimmed] : linked.trimmedVertexBlobs) blobs.emplace(hash, trimmed.entry);
   return blobs;
 }
 

@@ -43,11 +43,10 @@ bool writesUnconsumed(const StageReflection& vertex, const std::set<uint32_t>& c
 // program and set of locations; its hash, or "" after an error.
 class OutputTrimmer {
  public:
-  OutputTrimmer(std::map<std::string, CompileCache::Entry>& blobs, const SourceLocation& at,
-                DiagnosticList& diagnostics)
+  OutputTrimmer(std::map<std::string, TrimmedBlob>& blobs, const SourceLocation& at, DiagnosticList& diagnostics)
       : blobs_(blobs), at_(at), diagnostics_(diagnostics) {}
 
-  std::string trimmed(const CompiledProgram& vertex, const std::set<uint32_t>& consumed) {
+  std::string trimmed(const CompiledProgram& vertex, const std::string& programKey, const std::set<uint32_t>& consumed) {
     auto [done, inserted] = hashes_.try_emplace({vertex.hash, consumed});
     if (!inserted) return done->second;
     std::optional<std::vector<uint32_t>> spirv = dropUnconsumedOutputs(vertex.result->spirv, consumed, at_, diagnostics_);
@@ -58,13 +57,15 @@ class OutputTrimmer {
     outputs.erase(std::remove_if(outputs.begin(), outputs.end(),
                                  [&](const StageVariable& out) { return !consumed.count(out.location); }),
                   outputs.end());
+    std::string key = programKey + "\nwithout the outputs outside locations";
+    for (uint32_t location : consumed) key += " " + std::to_string(location);
     done->second = sha256Hex(spirvBytes(entry.spirv));
-    blobs_.emplace(done->second, std::move(entry));
+    blobs_.emplace(done->second, TrimmedBlob{std::move(entry), sha256Hex(key)});
     return done->second;
   }
 
  private:
-  std::map<std::string, CompileCache::Entry>& blobs_;
+  std::map<std::string, TrimmedBlob>& blobs_;
   const SourceLocation& at_;
   DiagnosticList& diagnostics_;
   std::map<std::pair<std::string, std::set<uint32_t>>, std::string> hashes_;
@@ -73,9 +74,8 @@ class OutputTrimmer {
 }  // namespace
 
 LinkedStages linkStages(const LinkInputs& inputs, const CompileOptions& options, DiagnosticList& diagnostics) {
-  std::map<StageKey, const CompiledProgram*> programOf;
-  for (size_t i = 0; i < inputs.jobs.size(); ++i)
-    programOf[inputs.jobs[i].key] = &inputs.compiled.programs[inputs.deduped.programOfJob[i]];
+  std::map<StageKey, size_t> uniqueOf;
+  for (size_t i = 0; i < inputs.jobs.size(); ++i) uniqueOf[inputs.jobs[i].key] = inputs.deduped.programOfJob[i];
 
   LinkedStages result;
   result.passes.resize(inputs.shader.passes.size());
@@ -88,8 +88,9 @@ LinkedStages linkStages(const LinkInputs& inputs, const CompileOptions& options,
     std::set<std::string> layouts;
     for (size_t v = 0; v < pass.variants.variants.size(); ++v) {
       // planStageJobs made both stages of every variant of a pass with a program.
-      const CompiledProgram& vertex = *programOf[{p, v, ShaderStage::Vertex}];
-      const CompiledProgram& fragment = *programOf[{p, v, ShaderStage::Fragment}];
+      const size_t vertexProgram = uniqueOf[{p, v, ShaderStage::Vertex}];
+      const CompiledProgram& vertex = inputs.compiled.programs[vertexProgram];
+      const CompiledProgram& fragment = inputs.compiled.programs[uniqueOf[{p, v, ShaderStage::Fragment}]];
       const variants::VariantKey& key = pass.variants.variants[v];
       for (const std::string& problem :
            stageInterfaceMismatches(vertex.result->reflection, fragment.result->reflection)) {
@@ -100,7 +101,9 @@ LinkedStages linkStages(const LinkInputs& inputs, const CompileOptions& options,
                      descriptorSignature(fragment.result->reflection));
       const std::set<uint32_t> consumed = inputLocations(fragment.result->reflection);
       const std::string vertexBlob =
-          writesUnconsumed(vertex.result->reflection, consumed) ? trimmer.trimmed(vertex, consumed) : vertex.hash;
+          writesUnconsumed(vertex.result->reflection, consumed)
+              ? trimmer.trimmed(vertex, inputs.deduped.programs[vertexProgram].key, consumed)
+              : vertex.hash;
       linked[p].variants.push_back({key.names(pass.variants.space), vertexBlob, fragment.hash});
     }
     linked[p].descriptorLayouts = layouts.size();

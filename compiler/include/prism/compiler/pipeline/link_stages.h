@@ -27,12 +27,19 @@ struct LinkedPass {
   size_t descriptorLayouts = 0;
 };
 
+// A vertex program rebuilt without the outputs its fragment stage does not
+// read, and the compile cache key it is kept under (the program's key and the
+// locations read), so that a build record can name it as it names programs.
+struct TrimmedBlob {
+  CompileCache::Entry entry;
+  std::string cacheKey;
+};
+
 struct LinkedStages {
   std::vector<LinkedPass> passes;  // one per pass of the shader
-  // Vertex programs rebuilt without the outputs their fragment stage does
-  // not read, by hash: a vertex program shared by variants whose fragment
-  // stages read different inputs gives one blob per set of inputs.
-  std::map<std::string, CompileCache::Entry> trimmedVertexBlobs;
+  // By hash: a vertex program shared by variants whose fragment stages read
+  // different inputs gives one blob per set of inputs.
+  std::map<std::string, TrimmedBlob> trimmedVertexBlobs;
 };
 
 struct LinkInputs {
