@@ -31,8 +31,6 @@ options:
 exit status: 0 success, 1 errors in the input, 2 bad usage
 )";
 
-std::string plural(size_t n, const char* word) { return std::to_string(n) + " " + word + (n == 1 ? "" : "s"); }
-
 const CommandSpec kCommand{
     "collect",
     kUsage,
@@ -84,8 +82,8 @@ int runCollectCommand(const std::vector<std::string>& args) {
       std::cout << "  pass " << v.pass << " " << (v.lightMode.empty() ? "-" : v.lightMode) << ": "
                 << variants::describeKeywordNames(v.keywords) << "\n";
   }
-  std::cout << plural(collection->variantCount(), "variant") << " of " << plural(collection->shaders.size(), "shader")
-            << " for " << plural(scenes.size(), "scene") << " -> " << output << "\n";
+  std::cout << counted(collection->variantCount(), "variant") << " of " << counted(collection->shaders.size(), "shader")
+            << " for " << counted(scenes.size(), "scene") << " -> " << output << "\n";
   return kExitSuccess;
 }
 

@@ -3,6 +3,7 @@
 // name) and returns the process exit code: 0 success, 1 errors in the input,
 // 2 bad usage.
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -27,5 +28,8 @@ struct Subcommand {
 
 // Every subcommand, in the order `prism --help` lists them.
 const std::vector<Subcommand>& subcommands();
+
+// A count and its noun for a summary line: "1 variant", "2 variants".
+inline std::string counted(size_t n, const char* noun) { return std::to_string(n) + " " + noun + (n == 1 ? "" : "s"); }
 
 }  // namespace prism::cli

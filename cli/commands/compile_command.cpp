@@ -295,19 +295,19 @@ int runCompileCommand(const std::vector<std::string>& args) {
     if (built->upToDate) {
       std::cout << path << ": up to date -> " << manifest << "\n";
     } else if (built->fromRecord) {
-      std::cout << path << ": " << s.variants << " variants, " << s.blobs << " blobs, " << s.bytes
+      std::cout << path << ": " << counted(s.variants, "variant") << ", " << counted(s.blobs, "blob") << ", " << s.bytes
                 << " bytes, from the cache's build record -> " << manifest << "\n";
     } else if (options.shard) {
       std::cout << path << ": shard " << options.shard->index << "/" << options.shard->count << ": "
                 << s.shardPrograms << " of " << s.uniqueStagePrograms << " unique stage programs (" << s.compiled
                 << " compiled, " << s.cacheHits << " from cache) -> the caches\n";
     } else {
-      std::cout << path << ": " << s.variants << " variants";
+      std::cout << path << ": " << counted(s.variants, "variant");
       if (options.keepOnly) std::cout << " (" << s.strippedVariants << " stripped)";
-      std::cout << ", " << s.uniqueStagePrograms << " unique stage programs ("
+      std::cout << ", " << counted(s.uniqueStagePrograms, "unique stage program") << " ("
                 << s.compiled << " compiled, " << s.cacheHits << " from cache";
       if (options.remoteCache) std::cout << ", " << s.remoteHits << " of them remote";
-      std::cout << "), " << s.blobs << " blobs, " << s.bytes << " bytes -> " << manifest << "\n";
+      std::cout << "), " << counted(s.blobs, "blob") << ", " << s.bytes << " bytes -> " << manifest << "\n";
     }
     std::cout.flush();
   }

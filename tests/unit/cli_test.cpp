@@ -49,6 +49,14 @@ TEST(Cli, VersionListsTheLibrariesAndVulkan) {
 }
 
 // `prism help COMMAND` is `prism COMMAND --help`.
+TEST(Cli, CompileSummaryCountsInTheSingularForOne) {
+  TempDir dir;
+  const auto r = runPrism({"compile", "--no-cache", "tests/fixtures/render/unconsumed-vertex-output.shader", "-o", dir.str()});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.out, "tests/fixtures/render/unconsumed-vertex-output.shader: 1 variant, 2 unique stage programs (2 compiled, "
+                   "0 from cache), 2 blobs, 1240 bytes -> " + dir.str() + "/unconsumed-vertex-output.manifest.json\n");
+}
+
 TEST(Cli, HelpCommandShowsTheCommandsHelp) {
   for (const char* command : {"compile", "render", "reflect", "variants", "embed", "collect", "validate"}) {
     const auto help = runPrism({"help", command});
