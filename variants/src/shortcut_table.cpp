@@ -91,15 +91,17 @@ bool parseShortcutLine(const std::vector<Word>& words, SourceLocation at, Shortc
     size_t end = start;
     while (end < words.size() && words[end].text != ";") ++end;
     if (end - start >= 3 && words[start + 1].text == "needs") {
+      auto known = [&](const Word& w) {
+        if (declared(w.text)) return true;
+        diagnostics.error(located(w.column),
+                          "requirement names '" + w.text + "', which shortcut '" + out.name + "' does not declare");
+        return false;
+      };
+      if (!known(words[start])) return false;
       KeywordRequirement requirement{words[start].text, {}};
-      for (size_t k = start; k < end; ++k) {
-        if (k == start + 1) continue;
-        if (!declared(words[k].text)) {
-          diagnostics.error(located(words[k].column), "requirement names '" + words[k].text + "', which shortcut '" +
-                                                          out.name + "' does not declare");
-          return false;
-        }
-        if (k > start + 1) requirement.anyOf.push_back(words[k].text);
+      for (size_t k = start + 2; k < end; ++k) {
+        if (!known(words[k])) return false;
+        requirement.anyOf.push_back(words[k].text);
       }
       out.requirements.push_back(std::move(requirement));
       i = end;

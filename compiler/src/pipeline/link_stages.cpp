@@ -4,7 +4,6 @@
 #include <map>
 #include <set>
 
-#include "prism/compiler/pipeline/blobs.h"
 #include "prism/compiler/pipeline/reported_once.h"
 #include "prism/compiler/reflection.h"
 #include "prism/compiler/spirv_tools.h"
