@@ -48,6 +48,9 @@ prism_library(compiler
     src/unity_profile.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/builtin_profiles.cpp
     src/compile_pipeline.cpp
+    src/build_graph.cpp
+    src/build_trace.cpp
+    src/task_pool.cpp
     src/build_key.cpp
     src/build_stamp.cpp
     src/build_record.cpp

@@ -17,6 +17,7 @@
 #include "prism/compiler/compile_cache.h"
 #include "prism/compiler/compile_pipeline.h"
 #include "prism/compiler/depfile.h"
+#include "prism/compiler/build_trace.h"
 #include "prism/compiler/parallel.h"
 #include "prism/compiler/pipeline/emit_sources.h"
 #include "prism/compiler/remote_cache.h"
@@ -63,6 +64,8 @@ options:
   --depfile FILE               write a Make-format dependency file: the manifest depends on
                                every file the build read (one input file only)
   --json                       print statistics as JSON
+  --trace FILE                 write where the build's time went, each step of each shader and
+                               program on its thread, as a Chrome trace (chrome://tracing, Perfetto)
   --diagnostics-format FORMAT  text (default) or json, for messages on stderr
   -h, --help                   show this help
 
@@ -137,7 +140,7 @@ const CommandSpec kCommand{
      {"strip-debug"}, {"color-space", true}, {"half"}, {"emit", true}, {"path-prefix-map", true, true}, {"cache", true}, {"no-cache"},
      {"remote-cache", true}, {"remote-cache-upload", true}, {"remote-timeout", true}, {"shard", true},
      {"max-variants", true}, {"collection", true, true}, {"always-include", true, true},
-     {"depfile", true}, {"json"}},
+     {"depfile", true}, {"json"}, {"trace", true}},
     OutputOption::Required,
     /*missingOutput=*/"no output folder: give -o DIR",
     /*minPositional=*/1,
@@ -160,6 +163,8 @@ int runCompileCommand(const std::vector<std::string>& args) {
   if (const std::optional<int> exit = command.refuseDash("depfile", "compile prints its summary on standard output"))
     return *exit;
   if (const std::optional<int> exit = command.refuseDash("cache", "it names a folder")) return *exit;
+  if (const std::optional<int> exit = command.refuseDash("trace", "compile prints its summary on standard output"))
+    return *exit;
   const auto depfile = parsed.value("depfile");
   if (depfile && parsed.positional.size() != 1) return usageError("--depfile takes one input file");
 
@@ -255,8 +260,18 @@ int runCompileCommand(const std::vector<std::string>& args) {
   // The programs of all shaders are one job: one count covers them.
   const size_t shaderCount = parsed.positional.size();
   progress.setPrefix(std::to_string(shaderCount) + (shaderCount == 1 ? " shader, " : " shaders, "));
+  std::optional<BuildTrace> trace;
+  if (parsed.has("trace")) options.trace = &trace.emplace();
   std::vector<ShaderBuild> builds = buildShaders(parsed.positional, options, output);
   progress.erase();
+  if (trace) {
+    const std::string path = *parsed.value("trace");
+    DiagnosticList problem;
+    if (!writeFileAtomically(path, jsonText(trace->chromeTrace()) + "\n", {path, 0, 0}, problem)) {
+      command.report(problem);
+      anyErrors = true;
+    }
+  }
   for (ShaderBuild& build : builds) {
     const std::string& path = build.path;
     DiagnosticList& diagnostics = build.diagnostics;

@@ -66,8 +66,8 @@ std::optional<RecordedBuild> recordedBuild(const std::string& recordPath, const 
   build.inputs = record["inputs"];
   // A file modified just before the record was made has no time there (file_records.h), and was
   // hashed just now: the folder's stamp gets its time, so that no-ops there need not hash it.
-  for (auto& [path, file] : build.inputs.items())
-    if (!file.contains("modified")) file = fileRecord(path, file["sha256"].get<std::string>());
+  for (auto& [path, input] : build.inputs.items())
+    if (!input.contains("modified")) input = fileRecord(path, input["sha256"].get<std::string>());
   std::optional<std::vector<Diagnostic>> warnings = parseStoredWarnings(record["warnings"]);
   if (!warnings) return std::nullopt;
   build.warnings = std::move(*warnings);

@@ -10,18 +10,16 @@
 
 #include "prism/compiler/build_record.h"
 #include "prism/compiler/build_stamp.h"
+#include "prism/compiler/build_trace.h"
 #include "prism/compiler/parallel.h"
 #include "prism/compiler/pipeline/assemble_manifest.h"
 #include "prism/compiler/pipeline/blobs.h"
-#include "prism/compiler/pipeline/compile_programs.h"
-#include "prism/compiler/pipeline/dedupe_programs.h"
 #include "prism/compiler/pipeline/emit_sources.h"
 #include "prism/compiler/pipeline/link_stages.h"
 #include "prism/compiler/pipeline/parse_and_expand.h"
-#include "prism/compiler/pipeline/preprocess_stages.h"
-#include "prism/compiler/pipeline/stage_jobs.h"
 #include "prism/io/atomic_file.h"
 #include "prism/manifest/manifest_writer.h"
+#include "build_graph.h"
 #include "stored_warnings.h"
 
 namespace fs = std::filesystem;
@@ -75,45 +73,6 @@ nlohmann::ordered_json buildInputRecordsOf(const SourceFileCache& files, const C
 
 namespace {
 
-// A shader parsed, expanded, preprocessed and deduplicated: its programs are
-// ready to compile. Held by pointer: the compile step's inputs refer into it.
-struct PreparedShader {
-  std::string path;
-  Clock::time_point start;
-  SourceFileCache files;
-  std::optional<pipeline::ExpandedShader> shader;
-  std::vector<pipeline::StageJob> jobs;
-  std::vector<std::optional<std::string>> preprocessed;
-  size_t textsPreprocessed = 0;
-  pipeline::DedupedPrograms deduped;
-  std::optional<pipeline::CompileProgramsInputs> inputs;
-};
-
-// nullptr after an error, which is in `diagnostics`.
-std::unique_ptr<PreparedShader> prepareShader(const std::string& path, const CompileOptions& options,
-                                              unsigned threads, DiagnosticList& diagnostics) {
-  using namespace pipeline;
-  auto prepared = std::make_unique<PreparedShader>();
-  prepared->path = path;
-  prepared->start = Clock::now();
-  prepared->shader = parseAndExpand(path, options, prepared->files, diagnostics);
-  if (!prepared->shader) return nullptr;
-  prepared->jobs = planStageJobs(*prepared->shader, options);
-  prepared->preprocessed = preprocessStages({*prepared->shader, prepared->jobs, path, options.includes, threads},
-                                            prepared->files, diagnostics, &prepared->textsPreprocessed);
-  if (diagnostics.hasErrors()) return nullptr;
-  prepared->deduped = dedupePrograms(*prepared->shader, prepared->jobs, prepared->preprocessed, options);
-  // Only each program's first job's text is compiled (or quoted in a message):
-  // the others go, so that a build of many shaders holds one text per program.
-  std::vector<bool> needed(prepared->jobs.size(), false);
-  for (const UniqueProgram& program : prepared->deduped.programs) needed[program.firstJob] = true;
-  for (size_t job = 0; job < needed.size(); ++job)
-    if (!needed[job]) prepared->preprocessed[job].reset();
-  prepared->inputs.emplace(CompileProgramsInputs{*prepared->shader, prepared->jobs, prepared->preprocessed,
-                                                 prepared->deduped, threads});
-  return prepared;
-}
-
 // Trimmed vertex blobs (link_stages.h) are kept in the compile cache like
 // programs, so that a build record can name every blob it needs.
 void storeTrimmedBlobs(const pipeline::LinkedStages& linked, const CompileOptions& options,
@@ -128,7 +87,7 @@ void storeTrimmedBlobs(const pipeline::LinkedStages& linked, const CompileOption
 
 // Everything after the programs: linking, blobs, the manifest, emitted sources.
 // With --shard only the statistics: the programs are in the caches.
-std::optional<CompiledShader> finishShader(PreparedShader& prepared, const pipeline::CompiledPrograms& compiled,
+std::optional<CompiledShader> finishShader(ShaderInFlight& prepared, const pipeline::CompiledPrograms& compiled,
                                            const CompileOptions& options, DiagnosticList& diagnostics) {
   using namespace pipeline;
   if (diagnostics.hasErrors()) return std::nullopt;
@@ -143,14 +102,18 @@ std::optional<CompiledShader> finishShader(PreparedShader& prepared, const pipel
     out.stats.seconds = secondsSince(prepared.start);
     return out;
   }
-  const LinkedStages linked =
-      linkStages({*prepared.shader, prepared.jobs, prepared.deduped, compiled}, options, diagnostics);
+  std::optional<LinkedStages> linked;
+  {
+    TraceSpan span(options.trace, "link", prepared.path);
+    linked = linkStages({*prepared.shader, prepared.jobs, prepared.deduped, compiled}, options, diagnostics);
+  }
   if (diagnostics.hasErrors()) return std::nullopt;
 
-  const std::map<std::string, CompileCache::Entry> blobs = collectBlobs(compiled, linked);
+  TraceSpan span(options.trace, "manifest", prepared.path);
+  const std::map<std::string, CompileCache::Entry> blobs = collectBlobs(compiled, *linked);
   keepSource(*prepared.shader, out);
   out.manifest = assembleManifest(
-      {prepared.path, options, *out.ast, out.passes, prepared.shader->programs, linked.passes, blobs});
+      {prepared.path, options, *out.ast, out.passes, prepared.shader->programs, linked->passes, blobs});
 
   out.extraFiles = emitSources(blobs, options.emit, {prepared.path, 0, 0}, diagnostics);
   if (diagnostics.hasErrors()) return std::nullopt;
@@ -161,8 +124,8 @@ std::optional<CompiledShader> finishShader(PreparedShader& prepared, const pipel
   }
   for (size_t u = 0; u < compiled.programs.size(); ++u)
     if (compiled.programs[u].result) out.blobKeys.emplace(compiled.programs[u].hash, prepared.deduped.programs[u].key);
-  storeTrimmedBlobs(linked, options, out.blobKeys);
-  for (const LinkedPass& pass : linked.passes) out.stats.variants += pass.variants.size();
+  storeTrimmedBlobs(*linked, options, out.blobKeys);
+  for (const LinkedPass& pass : linked->passes) out.stats.variants += pass.variants.size();
   out.stats.blobs = out.blobs.size();
   out.dependencies = buildInputs(prepared.files, options);
   out.stats.seconds = secondsSince(prepared.start);
@@ -175,12 +138,14 @@ unsigned threadsOf(const CompileOptions& options) { return options.jobs ? option
 
 std::optional<CompiledShader> compileShader(const std::string& path, const CompileOptions& options,
                                             DiagnosticList& diagnostics) {
-  const unsigned threads = threadsOf(options);
-  std::unique_ptr<PreparedShader> prepared = prepareShader(path, options, threads, diagnostics);
-  if (!prepared) return std::nullopt;
-  const pipeline::CompiledPrograms compiled =
-      pipeline::compilePrograms(*prepared->inputs, options, prepared->files, diagnostics);
-  return finishShader(*prepared, compiled, options, diagnostics);
+  std::optional<CompiledShader> out;
+  BuildGraphSteps steps;
+  steps.begin = [](size_t) { return true; };
+  steps.finish = [&](size_t, ShaderInFlight& shader, const pipeline::CompiledPrograms& compiled) {
+    out = finishShader(shader, compiled, options, diagnostics);
+  };
+  runBuildGraph({path}, {&diagnostics}, options, threadsOf(options), steps);
+  return out;
 }
 
 std::optional<CompiledShader> expandShaderFile(const std::string& path, const CompileOptions& options,
@@ -272,61 +237,47 @@ std::optional<std::optional<BuildResult>> buildFromRecord(const std::string& rec
 
 std::vector<ShaderBuild> buildShaders(const std::vector<std::string>& paths, const CompileOptions& options,
                                       const std::string& outputDirectory) {
-  const unsigned threads = threadsOf(options);
-  // Shaders are prepared and finished side by side, so that no shader's
-  // parsing, preprocessing or writing leaves the other threads idle; each
-  // shader preprocesses on its share of the threads. Every shader keeps its
-  // own diagnostics, so the outcome does not depend on the order.
-  const unsigned shadersAtOnce = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(paths.size())));
-  const unsigned threadsPerShader = std::max(1u, threads / shadersAtOnce);
+  // Every shader keeps its own diagnostics, so the outcome does not depend on the order.
   std::vector<ShaderBuild> builds(paths.size());
-  std::vector<std::unique_ptr<PreparedShader>> prepared(paths.size());
+  std::vector<DiagnosticList*> diagnosticsOf;
+  for (ShaderBuild& build : builds) diagnosticsOf.push_back(&build.diagnostics);
   std::vector<std::string> stampPaths(paths.size()), recordPaths(paths.size());
-  parallelFor(paths.size(), shadersAtOnce, [&](size_t i) {
+  BuildGraphSteps steps;
+  steps.begin = [&](size_t i) {
     const Clock::time_point start = Clock::now();
     builds[i].path = paths[i];
-    if (options.cacheDirectory && !options.shard) {
-      stampPaths[i] = buildStampPath(*options.cacheDirectory, paths[i], options, outputDirectory);
-      if (auto stamped = upToDateBuild(stampPaths[i], outputDirectory)) {
-        for (Diagnostic& warning : stamped->warnings) builds[i].diagnostics.add(std::move(warning));
-        // -Werror fails an up-to-date build with warnings as it failed the build that made it.
-        if (options.warningsAsErrors && !stamped->warnings.empty()) return;
-        BuildResult result;
-        result.upToDate = true;
-        result.dependencies = std::move(stamped->dependencies);
-        result.stats.seconds = secondsSince(start);
-        builds[i].result = std::move(result);
-        return;
-      }
-      recordPaths[i] = buildRecordPath(*options.cacheDirectory, paths[i], options);
-      if (auto fromRecord = buildFromRecord(recordPaths[i], stampPaths[i], options, outputDirectory,
-                                            builds[i].diagnostics)) {
-        builds[i].result = std::move(*fromRecord);
-        return;
-      }
+    if (!options.cacheDirectory || options.shard) return true;
+    TraceSpan span(options.trace, "up-to-date check", paths[i]);
+    stampPaths[i] = buildStampPath(*options.cacheDirectory, paths[i], options, outputDirectory);
+    if (auto stamped = upToDateBuild(stampPaths[i], outputDirectory)) {
+      for (Diagnostic& warning : stamped->warnings) builds[i].diagnostics.add(std::move(warning));
+      // -Werror fails an up-to-date build with warnings as it failed the build that made it.
+      if (options.warningsAsErrors && !stamped->warnings.empty()) return false;
+      BuildResult result;
+      result.upToDate = true;
+      result.dependencies = std::move(stamped->dependencies);
+      result.stats.seconds = secondsSince(start);
+      builds[i].result = std::move(result);
+      return false;
     }
-    prepared[i] = prepareShader(paths[i], options, threadsPerShader, builds[i].diagnostics);
-  });
-  std::vector<pipeline::ShaderPrograms> programs;
-  std::vector<size_t> preparedIndex;
-  for (size_t i = 0; i < paths.size(); ++i) {
-    if (!prepared[i]) continue;
-    programs.push_back({*prepared[i]->inputs, &prepared[i]->files, &builds[i].diagnostics});
-    preparedIndex.push_back(i);
-  }
-  const std::vector<pipeline::CompiledPrograms> compiled =
-      pipeline::compileProgramsTogether(programs, options, threads);
-  parallelFor(preparedIndex.size(), shadersAtOnce, [&](size_t k) {
-    const size_t i = preparedIndex[k];
+    recordPaths[i] = buildRecordPath(*options.cacheDirectory, paths[i], options);
+    if (auto fromRecord =
+            buildFromRecord(recordPaths[i], stampPaths[i], options, outputDirectory, builds[i].diagnostics)) {
+      builds[i].result = std::move(*fromRecord);
+      return false;
+    }
+    return true;
+  };
+  steps.finish = [&](size_t i, ShaderInFlight& prepared, const pipeline::CompiledPrograms& compiled) {
     DiagnosticList& diagnostics = builds[i].diagnostics;
-    auto shader = finishShader(*prepared[i], compiled[k], options, diagnostics);
+    auto shader = finishShader(prepared, compiled, options, diagnostics);
     const nlohmann::ordered_json inputs =
-        stampPaths[i].empty() ? nlohmann::ordered_json() : buildInputRecordsOf(prepared[i]->files, options);
-    prepared[i].reset();
+        stampPaths[i].empty() ? nlohmann::ordered_json() : buildInputRecordsOf(prepared.files, options);
     const std::vector<Diagnostic> warnings = warningsSince(diagnostics, 0);
     // -Werror: a build with warnings fails as one with errors does, before it writes anything.
     if (!shader || (options.warningsAsErrors && !warnings.empty())) return;
     if (!options.shard) {
+      TraceSpan span(options.trace, "write", paths[i]);
       const std::string manifestFile = manifestFileName(shader->manifest.source);
       const std::string manifestText = manifest::manifestText(shader->manifest);
       if (!writeOutputs(shader->blobs, shader->extraFiles, manifestFile, manifestText, outputDirectory, diagnostics))
@@ -342,7 +293,8 @@ std::vector<ShaderBuild> buildShaders(const std::vector<std::string>& paths, con
     result.stats = shader->stats;
     result.dependencies = shader->dependencies;
     builds[i].result = std::move(result);
-  });
+  };
+  runBuildGraph(paths, diagnosticsOf, options, threadsOf(options), steps);
   return builds;
 }
 

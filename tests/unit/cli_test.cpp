@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <nlohmann/json.hpp>
 
@@ -212,6 +213,30 @@ TEST(CliCompile, ABrokenShaderWritesNothing) {
   EXPECT_NE(r.err.find("tests/fixtures/compile/sub/broken.cginc:3:10: error: 'undefinedColor': unknown variable"),
             std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(out + "/error-in-include.manifest.json"));
+}
+
+// --trace: every step of the build as a span on its thread, in Chrome's trace format.
+TEST(CliCompile, TraceRecordsEveryStepOfTheBuildOnItsThread) {
+  TempDir out;
+  const std::string trace = out.str() + "/build.trace.json";
+  auto r = runPrism({"compile", "--no-cache", "-q", "-j", "2", "--trace", trace, kTutorial, "-o", out.str()});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto events = nlohmann::json::parse(readFileOrEmpty(trace))["traceEvents"];
+  std::map<std::string, size_t> spans;
+  std::set<int> threads;
+  for (const auto& e : events) {
+    if (e["ph"] != "X") continue;
+    ++spans[e["name"].get<std::string>()];
+    threads.insert(e["tid"].get<int>());
+    EXPECT_GE(e["dur"].get<int64_t>(), 0);
+    if (e.contains("args")) EXPECT_EQ(e["args"]["shader"], kTutorial);
+  }
+  // 14 stage programs, 14 preprocessed texts and 14 unique programs; one shader.
+  for (const char* step : {"parse and expand", "dedupe", "link", "manifest", "write"}) EXPECT_EQ(spans[step], 1u) << step;
+  for (const char* step : {"preprocess", "program", "glslang", "optimize", "reflect", "strip and validate"})
+    EXPECT_EQ(spans[step], 14u) << step;
+  EXPECT_LE(threads.size(), 2u);
+  EXPECT_EQ(runPrism({"compile", "--trace", "-", kTutorial, "-o", out.str()}).exitCode, 2);
 }
 
 TEST(CliCompile, JsonStatsAndReflectOfManifestAndSpirv) {

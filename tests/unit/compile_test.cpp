@@ -473,3 +473,40 @@ TEST(Compile, AWarningAfterMovedLinesNamesTheNewLine) {
 
 }  // namespace
 }  // namespace prism
+
+namespace prism {
+namespace {
+
+// One build of several shaders runs all their steps on one pool; which shader
+// a shared program counts as compiled in is the first of them in the order
+// given, whatever thread finished first.
+TEST(Build, ASharedProgramCountsAsCompiledInTheFirstShaderThatHasItForAnyThreadCount) {
+  TempDir work;
+  const std::string a = work.str() + "/a.shader", b = work.str() + "/b.shader", c = work.str() + "/c.shader",
+                    broken = work.str() + "/broken.shader";
+  test::writeFile(work.str() + "/common.cginc", "float4 Tint () { return float4(1, 0, 0, 1); }\n");
+  test::writeFile(a, tinyShader("A", "#include \"common.cginc\""));
+  test::writeFile(b, tinyShader("B", "float4 Tint () { return 1; }"));
+  test::writeFile(c, tinyShader("C", "#include \"common.cginc\""));
+  test::writeFile(broken, "Shader \"Broken\" { SubShader { Pass {\n");
+  for (unsigned jobs : {1u, 2u, 5u}) {
+    TempDir out;
+    CompileOptions options = baseOptions();
+    options.jobs = jobs;
+    const std::vector<ShaderBuild> builds = buildShaders({c, broken, b, a}, options, out.str());
+    ASSERT_EQ(builds.size(), 4u);
+    ASSERT_TRUE(builds[0].result && builds[2].result && builds[3].result) << "-j" << jobs;
+    EXPECT_FALSE(builds[1].result);
+    EXPECT_TRUE(builds[1].diagnostics.hasErrors());
+    // c and b: both stages (the include is in both stages' text); a: nothing, both are c's.
+    const std::vector<std::pair<size_t, size_t>> expected = {{2, 0}, {0, 0}, {2, 0}, {0, 2}};
+    for (size_t i : {0u, 2u, 3u}) {
+      EXPECT_EQ(builds[i].result->stats.compiled, expected[i].first) << builds[i].path << " -j" << jobs;
+      EXPECT_EQ(builds[i].result->stats.cacheHits, expected[i].second) << builds[i].path << " -j" << jobs;
+      EXPECT_TRUE(fs::exists(out.str() + "/" + manifestFileName(builds[i].path)));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace prism

@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <mutex>
-#include <unordered_map>
 
+#include "prism/compiler/build_trace.h"
 #include "prism/manifest/content_hash.h"
 #include "prism/compiler/glslang_frontend.h"
 #include "prism/compiler/parallel.h"
@@ -22,13 +21,27 @@ std::optional<CompileCache::Entry> compileProgram(const std::string& preprocesse
                                                   const std::string& entry, const SourceLocation& at,
                                                   const CompileOptions& options, SourceFileCache& files,
                                                   DiagnosticList& diagnostics) {
-  auto spirv = compileStage(preprocessed, stage, entry, at.file, files, diagnostics, options.halfPrecision);
+  BuildTrace* trace = options.trace;
+  std::optional<std::vector<uint32_t>> spirv;
+  {
+    TraceSpan span(trace, "glslang");
+    spirv = compileStage(preprocessed, stage, entry, at.file, files, diagnostics, options.halfPrecision);
+  }
   if (!spirv || diagnostics.hasErrors()) return std::nullopt;
-  auto optimized = optimizeSpirv(*spirv, options.optimize, at, diagnostics);
+  std::optional<std::vector<uint32_t>> optimized;
+  {
+    TraceSpan span(trace, "optimize");
+    optimized = optimizeSpirv(*spirv, options.optimize, at, diagnostics);
+  }
   if (!optimized) return std::nullopt;
   // Reflect before stripping: the HLSL semantics live in decorations the strip removes.
-  auto reflection = reflectSpirv(*optimized, at, diagnostics);
+  std::optional<StageReflection> reflection;
+  {
+    TraceSpan span(trace, "reflect");
+    reflection = reflectSpirv(*optimized, at, diagnostics);
+  }
   if (!reflection) return std::nullopt;
+  TraceSpan span(trace, "strip and validate");
   auto stripped = stripSpirv(*optimized, options.stripDebugInfo, at, diagnostics);
   if (!stripped || !validateSpirv(*stripped, at, diagnostics)) return std::nullopt;
   return CompileCache::Entry{std::move(*stripped), std::move(*reflection)};
@@ -40,19 +53,9 @@ std::string spirvBytes(const std::vector<uint32_t>& spirv) {
   return std::string(reinterpret_cast<const char*>(spirv.data()), spirv.size() * 4);
 }
 
-namespace {
-
-// One unique program of one shader: where its text, stage and entry point are.
-struct ProgramRef {
-  const CompileProgramsInputs* shader;
-  size_t unique;
-};
-
-// The cache lookups, else the compile, of one program; `problems` gets its warnings and errors.
-CompiledProgram obtainProgram(const ProgramRef& ref, const CompileOptions& options, CompileCache* cache,
-                              SourceFileCache& files, DiagnosticList& problems) {
-  const CompileProgramsInputs& inputs = *ref.shader;
-  const UniqueProgram& unique = inputs.deduped.programs[ref.unique];
+CompiledProgram obtainProgram(const CompileProgramsInputs& inputs, size_t uniqueIndex, const CompileOptions& options,
+                              CompileCache* cache, SourceFileCache& files, DiagnosticList& problems) {
+  const UniqueProgram& unique = inputs.deduped.programs[uniqueIndex];
   const StageKey& job = inputs.jobs[unique.firstJob].key;
   const PassVariants& pass = inputs.shader.passes[job.pass];
   const Clock::time_point start = Clock::now();
@@ -92,9 +95,8 @@ CompiledProgram obtainProgram(const ProgramRef& ref, const CompileOptions& optio
   return program;
 }
 
-// Each program's problems, once, with a note naming its stage, pass and first variant.
-void reportProblems(const CompileProgramsInputs& inputs, std::vector<DiagnosticList>& problems,
-                    DiagnosticList& diagnostics) {
+void reportProgramProblems(const CompileProgramsInputs& inputs, std::vector<DiagnosticList>& problems,
+                           DiagnosticList& diagnostics) {
   const std::vector<UniqueProgram>& unique = inputs.deduped.programs;
   ReportedOnce reported;
   for (size_t u = 0; u < unique.size(); ++u) {
@@ -115,67 +117,20 @@ void reportProblems(const CompileProgramsInputs& inputs, std::vector<DiagnosticL
   }
 }
 
-}  // namespace
-
-std::vector<CompiledPrograms> compileProgramsTogether(const std::vector<ShaderPrograms>& shaders,
-                                                      const CompileOptions& options, unsigned threads) {
-  // Every (shader, unique program), and one slot per distinct key: a program
-  // two shaders share is compiled once, by whichever thread takes it.
-  std::vector<ProgramRef> slots;
-  std::vector<std::vector<size_t>> slotOf(shaders.size());
-  std::unordered_map<std::string, size_t> slotByKey;
-  for (size_t s = 0; s < shaders.size(); ++s) {
-    const std::vector<UniqueProgram>& unique = shaders[s].inputs.deduped.programs;
-    for (size_t u = 0; u < unique.size(); ++u) {
-      const auto [it, added] = slotByKey.emplace(unique[u].key, slots.size());
-      if (added) slots.push_back({&shaders[s].inputs, u});
-      slotOf[s].push_back(it->second);
-    }
-  }
-  std::optional<CompileCache> cache;
-  if (options.cacheDirectory) cache.emplace(*options.cacheDirectory);
-  std::vector<CompiledProgram> results(slots.size());
-  std::vector<DiagnosticList> slotProblems(slots.size());
-  std::vector<size_t> shaderOfSlot(slots.size());
-  for (size_t s = 0; s < shaders.size(); ++s)
-    for (size_t u = 0; u < slotOf[s].size(); ++u)
-      if (slots[slotOf[s][u]].shader == &shaders[s].inputs) shaderOfSlot[slotOf[s][u]] = s;
-  std::mutex progressMutex;
-  size_t done = 0;
-  parallelFor(slots.size(), threads, [&](size_t slot) {
-    SourceFileCache& files = *shaders[shaderOfSlot[slot]].files;
-    results[slot] = obtainProgram(slots[slot], options, cache ? &*cache : nullptr, files, slotProblems[slot]);
-    if (options.progress) {
-      std::lock_guard<std::mutex> lock(progressMutex);
-      options.progress(++done, slots.size());
-    }
-  });
-
-  std::vector<CompiledPrograms> out(shaders.size());
-  for (size_t s = 0; s < shaders.size(); ++s) {
-    std::vector<DiagnosticList> problems(slotOf[s].size());
-    out[s].programs.resize(slotOf[s].size());
-    for (size_t u = 0; u < slotOf[s].size(); ++u) {
-      const size_t slot = slotOf[s][u];
-      out[s].programs[u] = results[slot];
-      problems[u] = slotProblems[slot];
-      // Compiled for another shader of this build: as good as a cache hit here.
-      if (slots[slot].shader != &shaders[s].inputs && !results[slot].otherShard) {
-        out[s].programs[u].cacheHit = true;
-        out[s].programs[u].remoteHit = false;
-      }
-    }
-    reportProblems(shaders[s].inputs, problems, *shaders[s].diagnostics);
-    for (size_t u = 0; u < slotOf[s].size(); ++u)
-      if (slots[slotOf[s][u]].shader == &shaders[s].inputs && results[slotOf[s][u]].corruptEntry)
-        ++out[s].corruptCacheEntries;
-  }
-  return out;
-}
-
 CompiledPrograms compilePrograms(const CompileProgramsInputs& inputs, const CompileOptions& options,
                                  SourceFileCache& files, DiagnosticList& diagnostics) {
-  return std::move(compileProgramsTogether({{inputs, &files, &diagnostics}}, options, inputs.threads)[0]);
+  std::optional<CompileCache> cache;
+  if (options.cacheDirectory) cache.emplace(*options.cacheDirectory);
+  const size_t count = inputs.deduped.programs.size();
+  CompiledPrograms out;
+  out.programs.resize(count);
+  std::vector<DiagnosticList> problems(count);
+  parallelFor(count, inputs.threads, [&](size_t u) {
+    out.programs[u] = obtainProgram(inputs, u, options, cache ? &*cache : nullptr, files, problems[u]);
+  });
+  for (const CompiledProgram& program : out.programs) out.corruptCacheEntries += program.corruptEntry ? 1 : 0;
+  reportProgramProblems(inputs, problems, diagnostics);
+  return out;
 }
 
 }  // namespace prism::pipeline

@@ -19,6 +19,7 @@
 
 namespace prism {
 
+class BuildTrace;
 class RemoteCache;
 
 // `prism compile --shard K/N`: this process compiles the unique stage programs
@@ -65,8 +66,11 @@ struct CompileOptions {
   // --always-include); nullopt compiles every variant.
   std::optional<VariantCollection> keepOnly;
   std::vector<std::string> keepOnlyFiles;  // where `keepOnly` was read from: inputs of the build
-  // Called as unique programs finish (from worker threads, one at a time).
+  // Called as unique programs finish (from worker threads, one at a time);
+  // `total` counts the programs known so far, and grows while shaders are still being prepared.
   std::function<void(size_t done, size_t total)> progress;
+  // Where the build records its steps' spans (build_trace.h); null records nothing.
+  BuildTrace* trace = nullptr;
 };
 
 // `path` with the first matching prefix of options.pathPrefixMap replaced.

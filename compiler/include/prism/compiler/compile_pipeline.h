@@ -18,7 +18,8 @@
 //   assembleManifest     the manifest model
 //   emitSources          optionally SPIRV-Cross GLSL / MSL / HLSL per blob
 //
-// Output never depends on the number of threads. With CompileOptions::shard,
+// Output never depends on the number of threads. CompileOptions::trace
+// records each step's time (build_trace.h). With CompileOptions::shard,
 // compileShader stops after compilePrograms: this shard's programs are in
 // the caches, and a run without --shard writes the manifest from them.
 
@@ -100,10 +101,11 @@ struct ShaderBuild {
   DiagnosticList diagnostics;
 };
 
-// buildShader for many shaders as one job: each is parsed, expanded and
-// preprocessed, then the unique programs of all of them are compiled by one
-// pool of threads (compileProgramsTogether), so the pool never drains between
-// shaders; then each is linked and written. With --shard nothing is written
+// buildShader for many shaders as one job: the steps of all of them run on
+// one pool of threads, each as soon as its inputs are ready (build_graph.h in
+// compiler/src), so that one shader's programs compile while the next is
+// still being preprocessed and the pool never drains between shaders; a
+// program two shaders share is compiled once. With --shard nothing is written
 // and no stamp or record is read or written: the programs go into the caches.
 std::vector<ShaderBuild> buildShaders(const std::vector<std::string>& paths, const CompileOptions& options,
                                       const std::string& outputDirectory);

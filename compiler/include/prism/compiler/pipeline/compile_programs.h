@@ -1,8 +1,7 @@
 #pragma once
-// Step: each unique program once, in parallel: from the local cache, else the
-// remote cache (kept locally), else glslang,
-// SPIRV-Tools optimization, SPIRV-Cross reflection, stripping and spirv-val.
-// A compiled program goes to both caches. Problems are reported once, with the
+// Step: each unique program once: from the local cache, else the remote
+// cache (kept locally), else glslang, SPIRV-Tools optimization, SPIRV-Cross
+// reflection, stripping and spirv-val. Problems are reported once, with the
 // first variant that hit them.
 
 #include <optional>
@@ -39,25 +38,26 @@ struct CompileProgramsInputs {
   const std::vector<StageJob>& jobs;
   const std::vector<std::optional<std::string>>& preprocessed;
   const DedupedPrograms& deduped;
-  unsigned threads = 1;
+  unsigned threads = 1;  // for compilePrograms
 };
 
+// The whole step for one shader: every unique program on inputs.threads
+// threads, its problems reported. A build of many shaders runs obtainProgram
+// on its own pool instead (build_graph.h).
 CompiledPrograms compilePrograms(const CompileProgramsInputs& inputs, const CompileOptions& options,
                                  SourceFileCache& files, DiagnosticList& diagnostics);
 
-// One shader's part of compileProgramsTogether.
-struct ShaderPrograms {
-  const CompileProgramsInputs& inputs;
-  SourceFileCache* files;
-  DiagnosticList* diagnostics;  // its problems go here
-};
+// Unique program `unique` of a shader (an index of inputs.deduped.programs):
+// from the local cache, else the remote cache, else compiled; a compiled
+// program goes to both caches. `problems` gets its warnings and errors.
+// Programs are independent: a build runs them on many threads at once.
+CompiledProgram obtainProgram(const CompileProgramsInputs& inputs, size_t unique, const CompileOptions& options,
+                              CompileCache* cache, SourceFileCache& files, DiagnosticList& problems);
 
-// compilePrograms for the shaders of one build as one job: every unique
-// program of every shader on one pool of `threads`, with no barrier between
-// shaders, so the pool never drains at a shader's tail; a program two shaders
-// share is compiled once (a cache hit for the second). Results by shader.
-std::vector<CompiledPrograms> compileProgramsTogether(const std::vector<ShaderPrograms>& shaders,
-                                                      const CompileOptions& options, unsigned threads);
+// Each program's problems (by unique program) into `diagnostics`, once, with
+// a note naming the stage, pass and first variant that hit them.
+void reportProgramProblems(const CompileProgramsInputs& inputs, std::vector<DiagnosticList>& problems,
+                           DiagnosticList& diagnostics);
 
 // The SPIR-V words as bytes, as they are hashed and written.
 std::string spirvBytes(const std::vector<uint32_t>& spirv);

@@ -6,6 +6,7 @@
 // (macro_expansion_bound.h); the jobs of one past it are not run. Problems are
 // reported once, in job order.
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,7 +26,30 @@ struct PreprocessInputs {
   unsigned threads = 1;
 };
 
-// Per job, its preprocessed text; nullopt where preprocessing failed.
+// The step in pieces, for a pool that runs them beside other work: the
+// constructor holds each program to the bound and groups the jobs, run(g)
+// preprocesses group g (from any thread, groups in any order), and finish()
+// gathers the texts and reports the problems in job order.
+class StagePreprocessing {
+ public:
+  StagePreprocessing(const PreprocessInputs& inputs, SourceFileCache& files, DiagnosticList& diagnostics);
+  size_t groupCount() const { return firstOfGroup_.size(); }
+  void run(size_t group);
+  // Per job, its preprocessed text; nullopt where preprocessing failed.
+  std::vector<std::optional<std::string>> finish(DiagnosticList& diagnostics);
+  // How many texts glslang preprocessed.
+  size_t textsPreprocessed() const;
+
+ private:
+  const PreprocessInputs& inputs_;
+  SourceFileCache& files_;
+  std::map<size_t, bool> withinBound_;  // by pass
+  std::vector<size_t> groupOf_, firstOfGroup_;
+  std::vector<std::optional<std::string>> texts_;
+  std::vector<DiagnosticList> problems_;
+};
+
+// The whole step on inputs.threads threads.
 // `textsPreprocessed`, when given, gets how many texts glslang preprocessed.
 std::vector<std::optional<std::string>> preprocessStages(const PreprocessInputs& inputs, SourceFileCache& files,
                                                          DiagnosticList& diagnostics,
