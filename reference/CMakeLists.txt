@@ -21,6 +21,7 @@ add_library(prism_reference
   src/coverage.cpp
   src/reference_renderer.cpp
   src/reference_comparison.cpp
+  src/texel_precision.cpp
 )
 target_include_directories(prism_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(prism_reference PUBLIC prism_scene prism_diagnostics PRIVATE prism_warnings)

@@ -94,11 +94,26 @@ void rasterizeScreenTriangle(const ScreenVertex (&v)[3], int width, int height, 
       // Screen-space barycentrics: vertex i is weighted by the edge opposite it.
       const double total = e[0] + e[1] + e[2];
       const double lambda[3] = {e[1] / total, e[2] / total, e[0] / total};
+      f.depth = lambda[0] * v[0].depth + lambda[1] * v[1].depth + lambda[2] * v[2].depth;
+      // Attributes where state.attributeOffset moves the sample (coverage and depth stay the centre's).
+      double moved[3] = {lambda[0], lambda[1], lambda[2]};
+      if (state.attributeOffset[0] != 0 || state.attributeOffset[1] != 0) {
+        const double qx = px + state.attributeOffset[0], qy = py + state.attributeOffset[1];
+        double m[3];
+        for (int k = 0; k < 3; ++k) {
+          const ScreenVertex& a = v[k];
+          const ScreenVertex& b = v[(k + 1) % 3];
+          m[k] = ((b.x - a.x) * (qy - a.y) - (b.y - a.y) * (qx - a.x)) * orientation;
+        }
+        const double movedTotal = m[0] + m[1] + m[2];
+        moved[0] = m[1] / movedTotal;
+        moved[1] = m[2] / movedTotal;
+        moved[2] = m[0] / movedTotal;
+      }
       double perspective[3], norm = 0;
-      for (int i = 0; i < 3; ++i) norm += perspective[i] = lambda[i] * v[i].inverseW;
+      for (int i = 0; i < 3; ++i) norm += perspective[i] = moved[i] * v[i].inverseW;
       f.x = x;
       f.y = y;
-      f.depth = lambda[0] * v[0].depth + lambda[1] * v[1].depth + lambda[2] * v[2].depth;
       for (int j = 0; j < 3; ++j) {
         double w = 0;
         for (int i = 0; i < 3; ++i) w += perspective[i] / norm * v[i].weights[j];

@@ -31,7 +31,7 @@ ReferenceComparison compareWithReference(const scene::Image& gpu, const Referenc
   m.pixels = static_cast<size_t>(gpu.width) * gpu.height;
   r.masked = options.maskEdges ? edgeMask(reference.coverage) : std::vector<uint8_t>(m.pixels, 0);
   r.errorSteps.assign(m.pixels, 0);
-  double sumLinear = 0, sumSteps = 0, sumSquares = 0;
+  double sumLinear = 0, sumSteps = 0, sumSquares = 0, worstExcess = 0;
   const scene::ColorSpace space = reference.colorSpace;
   for (size_t i = 0; i < m.pixels; ++i) {
     const float* g = &gpu.pixels[i * 4];
@@ -57,7 +57,20 @@ ReferenceComparison compareWithReference(const scene::Image& gpu, const Referenc
     if (r.masked[i]) continue;
     ++m.compared;
     if (reference.coverage.object[i] >= 0) ++m.covered;
-    if (worst > options.thresholdSteps) ++m.overThreshold;
+    if (worst > options.thresholdSteps) {
+      const double allowed = options.thresholdSteps + (options.allowance ? (*options.allowance)[i] : 0);
+      if (worst <= allowed) {
+        ++m.withinAllowance;
+      } else {
+        ++m.overThreshold;
+        if (m.worstOverX < 0 || worst - allowed > worstExcess) {
+          worstExcess = worst - allowed;
+          m.worstOverSteps = worst;
+          m.worstOverX = static_cast<int>(i % gpu.width);
+          m.worstOverY = static_cast<int>(i / gpu.width);
+        }
+      }
+    }
     if (worst > m.maxSteps || m.worstX < 0) {
       m.maxSteps = worst;
       m.worstX = static_cast<int>(i % gpu.width);

@@ -180,6 +180,12 @@ class ReferenceFrame {
                             bool basePass) const;
   Shaded shadeLegacy(const VertexOutput& in, const ReferenceMaterial& material, const PixelLightRole* light,
                      bool basePass) const;
+  // A material texture's bilinear sample, moved by options_.texelShift.
+  Vec4 materialTexel(const scene::Image& image, double u, double v) const {
+    const double du = image.width > 0 ? options_.texelShift[0] / image.width : 0;
+    const double dv = image.height > 0 ? options_.texelShift[1] / image.height : 0;
+    return scene::sampleBilinear(image, u + du, v + dv, true);
+  }
   // The pixel light's colour (× attenuation) and direction at a point; colour 0 without one.
   void pixelLight(const PixelLightRole* role, Vec3 world, Vec3& direction, Vec3& color) const;
 
@@ -247,7 +253,7 @@ void ReferenceFrame::noteCompetitor(size_t p, int32_t object, int32_t surface, d
 Vec3 ReferenceFrame::shade(const VertexOutput& in, const StandardMaterial& material, const ObjectLightingPlan& plan,
                            const PixelLightRole* role, bool basePass) const {
   const Vec3 n = scene::normalize(in.normal);
-  const Vec4 texel = scene::sampleBilinear(material.albedo, in.u, in.v, true);
+  const Vec4 texel = materialTexel(material.albedo, in.u, in.v);
   const Vec3 albedo = Vec3{texel.x, texel.y, texel.z} * material.tint;
   const MetallicSurface surface = diffuseAndSpecularFromMetallic(albedo, material.metallic, gamma_);
 
@@ -272,7 +278,7 @@ void ReferenceFrame::pixelLight(const PixelLightRole* role, Vec3 world, Vec3& di
 Shaded ReferenceFrame::shadeUnityStandard(const VertexOutput& in, const ReferenceMaterial& material,
                                           const PixelLightRole* role, bool basePass) const {
   const UnityMaterial& m = material.unity;
-  const Vec4 texel = scene::sampleBilinear(m.mainTex, in.u, in.v, true);
+  const Vec4 texel = materialTexel(m.mainTex, in.u, in.v);
   const StandardSurface surface =
       standardSurface(m, texel, material.model == ShadingModel::UnityStandardSpecular, gamma_);
   Shaded out;
@@ -303,10 +309,10 @@ Shaded ReferenceFrame::shadeLegacy(const VertexOutput& in, const ReferenceMateri
                                    bool basePass) const {
   const UnityMaterial& m = material.unity;
   auto sample = [&](const scene::Image& image, const std::array<double, 4>& st) {
-    return scene::sampleBilinear(image, in.rawU * st[0] + st[2], in.rawV * st[1] + st[3], true);
+    return materialTexel(image, in.rawU * st[0] + st[2], in.rawV * st[1] + st[3]);
   };
   LegacyTexels texels;
-  texels.main = scene::sampleBilinear(m.mainTex, in.u, in.v, true);
+  texels.main = materialTexel(m.mainTex, in.u, in.v);
   if (material.legacy.bumped) texels.bump = sample(m.bumpMap, m.bumpTiling);
   if (material.legacy.selfIllumin) texels.illum = sample(m.illum, m.illumTiling);
   const SurfaceOutput s = legacySurface(material.legacy, m, texels, {in.tangent, in.binormal, in.normal});
@@ -394,12 +400,12 @@ void ReferenceFrame::drawObject(size_t index, const scene::Mesh& mesh, const Ref
       case ShadingModel::Lambert:
       case ShadingModel::BlinnPhong: return shadeLegacy(in, material, light, basePass);
       case ShadingModel::Unlit: {
-        const Vec4 texel = scene::sampleBilinear(material.unity.mainTex, in.u, in.v, true);
+        const Vec4 texel = materialTexel(material.unity.mainTex, in.u, in.v);
         const UnlitFragment f = shadeUnlit(material.unlit, material.unity, texel, in.color);
         return {{f.color.x, f.color.y, f.color.z}, f.color.w, f.clipped};
       }
       case ShadingModel::VertexLit: {
-        const Vec4 texel = scene::sampleBilinear(material.unity.mainTex, in.u, in.v, true);
+        const Vec4 texel = materialTexel(material.unity.mainTex, in.u, in.v);
         return {vertexLitFragment(texel, {in.litPrimary, in.litSpecular}), 1, false};
       }
     }
@@ -410,7 +416,7 @@ void ReferenceFrame::drawObject(size_t index, const scene::Mesh& mesh, const Ref
   const bool fogged = material.fog && scene_.fog.enabled;
   const Vec3 fogColor = unityFogColor(scene_);
   auto drawPass = [&](const PassState& state, const BlendState& blend, const PixelLightRole* light, bool basePass) {
-    const RasterState raster{state.cull, !mirrored, options_.subpixelBits};
+    const RasterState raster{state.cull, !mirrored, options_.subpixelBits, options_.attributeOffset};
     const bool recordsCoverage = !state.additive;
     for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
       const VertexOutput* v[3] = {&vertices[mesh.indices[t]], &vertices[mesh.indices[t + 1]],

@@ -170,6 +170,7 @@ std::optional<RenderResult> Renderer::render(const scene::Scene& scene, const Re
   context.clearValidationMessages();
   if (!ok) return std::nullopt;
   result.stats.device = context.deviceName();
+  result.subTexelPrecisionBits = context.properties().limits.subTexelPrecisionBits;
   describeFrame(scene, *plan, result.stats, result.draws);
   return result;
 }

@@ -16,6 +16,7 @@
 #include "prism/reference/reference_comparison.h"
 #include "prism/reference/reference_renderer.h"
 #include "prism/reference/sh_lighting.h"
+#include "prism/reference/texel_precision.h"
 #include "prism/reference/standard_brdf.h"
 #include "prism/reference/unity_standard.h"
 #include "prism/reference/unlit_model.h"
@@ -453,6 +454,59 @@ TEST(ReferenceCamera, OrthographicQuadShowsItsTextureTexelForTexelUpright) {
   const auto perspective = renderReference(s, std::vector<ReferenceMaterial>{unlitTexture(picture)}, {}, d);
   ASSERT_TRUE(perspective);
   EXPECT_LT(perspective->coverage.coveredPixels(), static_cast<size_t>(kTexels * kTexels));
+}
+
+// A texture of two black and two white texels, two pixels per texel: the
+// allowance is what ±1/256 texel (8 sub-texel bits) and ±1/256 pixel (8
+// sub-pixel bits) move the ramps between a black and a white texel by, and
+// nothing where both neighbours are alike.
+TEST(ReferenceTexelPrecision, TheAllowanceIsTheRampsChangeUnderSubTexelAndSubPixelMoves) {
+  constexpr int kPixels = 8;
+  scene::Image picture = scene::blankImage(4, 1);
+  for (int x = 0; x < 4; ++x) {
+    float* t = picture.texel(x, 0);
+    t[0] = t[1] = t[2] = x < 2 ? 0.0f : 1.0f;
+    t[3] = 1;
+  }
+  scene::Scene s;
+  s.width = s.height = kPixels;
+  s.camera.position = {0, 0, -1};
+  s.camera.orthographic = true;
+  s.camera.orthographicSize = 0.5;
+  scene::Object quad;
+  quad.mesh.primitive = "quad";
+  s.objects.push_back(quad);
+  const std::vector<ReferenceMaterial> materials{unlitTexture(picture)};
+  DiagnosticList d;
+  const auto image = renderReference(s, materials, {}, d);
+  ASSERT_TRUE(image);
+  const auto allowance = texelPrecisionAllowance(s, materials, {}, *image, 8, d);
+  ASSERT_TRUE(allowance);
+  // Texel space x = pixel / 2 − 0.25: pixels 0, 3, 4 and 7 lie between a black and a white texel (7 and 0 by repeat).
+  const double ramp = 255.0 / 256 + 255.0 / 512;  // a 1/256-texel move, plus a 1/256-pixel move of 1/512 texel
+  for (int y = 0; y < kPixels; ++y)
+    for (int x = 0; x < kPixels; ++x) {
+      const bool between = x == 0 || x == 3 || x == 4 || x == 7;
+      EXPECT_NEAR((*allowance)[static_cast<size_t>(y) * kPixels + x], between ? ramp : 0.0, 1e-4) << x << "," << y;
+    }
+}
+
+TEST(ReferenceComparison, APixelWithinItsAllowanceCountsApartFromThoseOverIt) {
+  const ReferenceImage ref = flatReference(4, 4, {0.5, 0.5, 0.5});
+  scene::Image gpu = scene::solidImage(4, 4, 0.5, 0.5, 0.5, 1);
+  gpu.texel(1, 1)[0] = static_cast<float>(0.5 + 3.0 / 255);
+  gpu.texel(3, 2)[2] = static_cast<float>(0.5 + 2.5 / 255);
+  std::vector<float> allowance(16, 0);
+  allowance[1 * 4 + 1] = 1.5f;  // 2 + 1.5 covers the 3 steps there
+  const ReferenceComparison r = compareWithReference(gpu, ref, {2, true, &allowance});
+  EXPECT_EQ(r.metrics.withinAllowance, 1u);
+  EXPECT_EQ(r.metrics.overThreshold, 1u);
+  EXPECT_EQ(r.metrics.worstOverX, 3);
+  EXPECT_EQ(r.metrics.worstOverY, 2);
+  EXPECT_NEAR(r.metrics.worstOverSteps, 2.5, 1e-4);
+  // The largest error stays the largest error, allowed or not.
+  EXPECT_NEAR(r.metrics.maxSteps, 3, 1e-4);
+  EXPECT_EQ(r.metrics.worstX, 1);
 }
 
 // The particles multiply the vertex colour: the mesh's (white for a

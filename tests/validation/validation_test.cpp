@@ -254,9 +254,6 @@ class ValidateScene : public testing::TestWithParam<std::string> {};
 // Family scenes whose shaders no reference model covers (docs/VALIDATION.md,
 // "The families"): render checks and their golden image judge them.
 const std::set<std::string> kRenderChecksOnly = {"sprites-default", "ui-default", "skybox-procedural"};
-// Family scenes with hard-edged textures (a one-texel grid, a checker, the
-// leaf's cutout): a few pixels on texel edges differ by up to 2.6/255.
-const std::set<std::string> kHardTexelEdges = {"unlit-texture", "queues-and-fog", "legacy-vertexlit", "mobile-vertexlit"};
 // A custom lighting function is judged by the model whose formula it writes out
 // (examples/surface/Surface Custom Lighting.shader is Lambert's); auto gives it render checks.
 const std::map<std::string, std::string> kModelOf = {{"surface-custom-lighting", "lambert"}};
@@ -274,7 +271,6 @@ TEST_P(ValidateScene, MatchesTheReference) {
     if (name.rfind("standard", 0) == 0)
       args.insert(args.end(), {"--collection", "tests/fixtures/collections/unity54-standard.collection.json",
                                "--collection", "examples/scenes/unity/skyboxes.collection.json"});
-    if (kHardTexelEdges.count(name)) args.insert(args.end(), {"--threshold", "2.6"});
     judged = !kRenderChecksOnly.count(name);
   }
   if (const auto model = kModelOf.find(name); model != kModelOf.end())

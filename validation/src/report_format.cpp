@@ -206,6 +206,7 @@ std::string reportJson(const ValidationReport& r) {
                      {"compared", judged(m.compared)},
                      {"coveredPixels", c.coveredPixels},
                      {"overThreshold", judged(m.overThreshold)},
+                     {"withinTexelAllowance", judged(m.withinAllowance)},
                      {"nonFinite", m.nonFinite},
                      {"worst", judged({m.worstX, m.worstY})},
                      {"images", {{"gpu", imageFile(c, "gpu")}, {"reference", imageFile(c, "reference")},

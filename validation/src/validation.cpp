@@ -10,9 +10,11 @@
 #include "prism/manifest/content_hash.h"
 #include "prism/reference/legacy_lighting.h"
 #include "prism/reference/reference_renderer.h"
+#include "prism/reference/texel_precision.h"
 #include "prism/reference/unlit_model.h"
 #include "prism/reference/vertex_lit.h"
 #include "prism/runtime/material_resolution.h"
+#include "prism/runtime/pass_selection.h"
 #include "prism/scene/image_compare.h"
 #include "prism/runtime/renderer.h"
 #include "prism/runtime/shader_library.h"
@@ -103,20 +105,6 @@ reference::BlendFactor blendFactor(manifest::BlendFactor f) {
     case F::OneMinusDstColor: return R::OneMinusDstColor;
     default: return R::One;
   }
-}
-
-// Unity's queue names with an offset: "Transparent-99", "Geometry+200".
-int queueNumber(const std::string& tag) {
-  static const std::pair<const char*, int> kQueues[] = {
-      {"Background", 1000}, {"Geometry", 2000}, {"AlphaTest", 2450}, {"Transparent", 3000}, {"Overlay", 4000}};
-  for (const auto& [name, base] : kQueues) {
-    const std::string n = name;
-    if (tag.size() >= n.size() && manifest::sameShaderLabWord(tag.substr(0, n.size()), n)) {
-      const std::string rest = tag.substr(n.size());
-      return rest.empty() ? base : base + std::atoi(rest.c_str());
-    }
-  }
-  return std::isdigit(static_cast<unsigned char>(tag.empty() ? 'x' : tag[0])) ? std::atoi(tag.c_str()) : 2000;
 }
 
 // The pass the forward renderer draws the object's lighting with: ForwardBase,
@@ -247,7 +235,11 @@ std::optional<reference::ReferenceMaterial> Validator::referenceMaterial(const s
     m.cull = state.cull == manifest::CullMode::Off     ? reference::CullMode::Off
              : state.cull == manifest::CullMode::Front ? reference::CullMode::Front
                                                        : reference::CullMode::Back;
-    if (const std::string* queue = manifest::findTag(pass->tags, "Queue")) m.queue = queueNumber(*queue);
+    // Queue is a SubShader tag; one the runtime refuses never gets this far.
+    const std::vector<manifest::SubShader>& subShaders = shader->loaded->subShaders;
+    if (pass->subShader < subShaders.size())
+      if (const std::string* queue = manifest::findTag(subShaders[pass->subShader].tags, "Queue"))
+        m.queue = runtime::parseRenderQueue(*queue).value_or(m.queue);
     m.fog = declaresFog(*pass);
     m.fogPerVertex = shaderTarget(*pass) < 3.0;
   }
@@ -341,7 +333,16 @@ ValidationCase Validator::runCase(const scene::Scene& scene, const std::string& 
     if (d.severity == Severity::Error) c.failures.push_back("reference: " + d.message);
   if (!ref) return c;
 
-  const reference::ReferenceComparison diff = reference::compareWithReference(gpu->image, *ref, {options_.thresholdSteps, true});
+  reference::ReferenceComparison diff = reference::compareWithReference(gpu->image, *ref, {options_.thresholdSteps, true});
+  bool allowed = false;
+  if (c.standardModel && diff.metrics.overThreshold > 0) {
+    // Over the threshold somewhere: allow each pixel what the device's
+    // sub-texel precision may move it by (texel_precision.h), and compare again.
+    const auto allowance = reference::texelPrecisionAllowance(
+        scene, materials, {}, *ref, static_cast<int>(gpu->subTexelPrecisionBits), referenceDiagnostics);
+    if (allowance) diff = reference::compareWithReference(gpu->image, *ref, {options_.thresholdSteps, true, &*allowance});
+    allowed = allowance.has_value();
+  }
   c.metrics = diff.metrics;
   c.coveredPixels = ref->coverage.coveredPixels();
   c.gpu = reference::displayImage(gpu->image, scene.colorSpace);
@@ -352,9 +353,10 @@ ValidationCase Validator::runCase(const scene::Scene& scene, const std::string& 
   char line[200];
   if (m.nonFinite) c.failures.push_back(std::to_string(m.nonFinite) + " pixels are NaN or infinite");
   if (c.coveredPixels == 0) c.failures.push_back("no object covers a pixel");
-  if (c.standardModel && m.maxSteps > options_.thresholdSteps) {
-    std::snprintf(line, sizeof line, "max error %.3f/255 at (%d, %d) is over %.3f/255 (%zu pixels, %.3f%%)", m.maxSteps,
-                  m.worstX, m.worstY, options_.thresholdSteps, m.overThreshold, 100 * m.shareOverThreshold());
+  if (c.standardModel && m.overThreshold > 0) {
+    std::snprintf(line, sizeof line, "max error %.3f/255 at (%d, %d) is over %.3f/255 (%zu pixels, %.3f%%%s)",
+                  m.worstOverSteps, m.worstOverX, m.worstOverY, options_.thresholdSteps, m.overThreshold,
+                  100 * m.shareOverThreshold(), allowed ? ", beyond their texel-edge allowance" : "");
     c.failures.push_back(line);
   }
   if (!c.standardModel && c.coveredPixels && !scene.ambient.sky) {

@@ -30,6 +30,9 @@ struct RasterState {
   CullMode cull = CullMode::Back;
   bool frontFaceClockwise = true;  // false for a mirroring object matrix (negative determinant)
   int subpixelBits = 8;            // 0: no snapping
+  // Where a fragment's attributes are evaluated, relative to the pixel's
+  // centre, in pixels; coverage and depth are always the centre's.
+  std::array<double, 2> attributeOffset = {0, 0};
 };
 
 struct Fragment {

@@ -21,6 +21,8 @@ namespace prism::reference {
 struct ComparisonOptions {
   double thresholdSteps = 2;  // a pixel fails above this many output steps
   bool maskEdges = true;      // leave out edgeMask() pixels
+  // Per pixel, steps added to its threshold (texel_precision.h); null: none.
+  const std::vector<float>* allowance = nullptr;
 };
 
 struct ComparisonMetrics {
@@ -28,12 +30,16 @@ struct ComparisonMetrics {
   size_t pixels = 0;         // all of the image
   size_t compared = 0;       // not masked
   size_t covered = 0;        // compared pixels that see an object
-  size_t overThreshold = 0;  // compared pixels with a channel above the threshold
+  size_t overThreshold = 0;  // compared pixels with a channel above the threshold (plus the pixel's allowance)
+  size_t withinAllowance = 0;  // compared pixels above the threshold but within their allowance
   size_t nonFinite = 0;      // GPU pixels with NaN or Inf in RGB, masked or not
   double maxLinear = 0, meanLinear = 0;  // per RGB channel, over compared pixels
   double maxSteps = 0, meanSteps = 0;
   double psnr = 0;           // dB over output values in [0, 1]; infinity when equal
   int worstX = -1, worstY = -1;  // where maxSteps is
+  // The over-threshold pixel furthest past its allowed error, and its error (-1, -1 and 0 when none).
+  int worstOverX = -1, worstOverY = -1;
+  double worstOverSteps = 0;
 
   double shareOverThreshold() const { return compared ? double(overThreshold) / compared : 0; }
 };

@@ -20,6 +20,7 @@
 //    for a flat colour), the sky's projected from 65536 directions. The
 //    difference to the same model is what the approximations cost.
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -56,6 +57,13 @@ struct PassState {
 struct ReferenceOptions {
   LightingApproximations lighting = LightingApproximations::sameModel();
   int subpixelBits = 8;  // the device's (lavapipe: 8)
+  // Added to the coordinates of every material texture sample, in texels of
+  // that texture (x, y): what a GPU's sub-texel rounding may move them by
+  // (texel_edges.h).
+  std::array<double, 2> texelShift = {0, 0};
+  // Where fragments' attributes are evaluated, relative to the pixel centres,
+  // in pixels (RasterState::attributeOffset).
+  std::array<double, 2> attributeOffset = {0, 0};
   PassState basePass{false, true, DepthTest::LessEqual, CullMode::Back};
   PassState addPass{true, false, DepthTest::LessEqual, CullMode::Back};
 };

@@ -6,6 +6,7 @@
 // Renderer of its own.
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
@@ -97,6 +98,9 @@ struct RenderResult {
   // (vk::ValidationLog says which is which).
   std::vector<std::string> validationMessages;
   std::vector<std::string> validationWarnings;
+  // The device's VkPhysicalDeviceLimits::subTexelPrecisionBits: how finely it
+  // places a bilinear sample between texels (the reference's allowance for it).
+  uint32_t subTexelPrecisionBits = 0;
 };
 
 // A frame that has been drawn, to draw again while its resources live: frame
