@@ -188,8 +188,11 @@ TEST(UnityCompat, AUniformAFunctionWritesStillReceivesTheMaterialsValue) {
   for (const std::string& member : members) EXPECT_EQ(member.find("prism_private"), std::string::npos) << member;
   // D3D packing: in cbuffer Packed, the float3 follows the float at offset 4.
   for (const UniformBuffer& buffer : fragment.uniformBuffers)
-    for (const BufferMember& member : buffer.members)
-      if (member.name == "_Packed") EXPECT_EQ(member.offset, 4u);
+    for (const BufferMember& member : buffer.members) {
+      if (member.name == "_Packed") {
+        EXPECT_EQ(member.offset, 4u);
+      }
+    }
 
   // Drawn: saturate(0.3 * 2) + _Pad 0.125 + (_Steps[1] 0 + 0.25), then _Packed.yz.
   auto frame = renderFixture("uniform-write.scene.json", diagnostics);
