@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Thread scaling of a cold `prism compile` of the large set (make_large_set.py),
 # in one run: -j 1, 2, 4, ... up to the core count, each with no cache, the
-# median of 3 runs; optionally the by-hand baseline with `xargs -P N` at the
+# median of 3 rounds over all counts; optionally the by-hand baseline with `xargs -P N` at the
 # largest N (baseline.sh; needs glslangValidator, spirv-opt, spirv-val,
 # spirv-cross and jq). Needs only bash, python3 and prism otherwise, so it runs
 # on a machine where nothing can be installed.
@@ -40,18 +40,23 @@ median() { printf '%s\n' "$@" | sort -g | awk '{ v[NR] = $1 } END { print v[int(
 counts=()
 for ((j = 1; j < max_jobs; j *= 2)); do counts+=("$j"); done
 counts+=("$max_jobs")
-declare -A wall
-for j in "${counts[@]}"; do
-  runs=()
-  for r in 1 2 3; do
+# Rounds over every thread count rather than three runs of one count after
+# another: a lent machine's speed drifts (a -j 1 run once varied by 20% within
+# one session), and interleaving spreads the drift over all counts alike.
+declare -A wall runs
+for r in 1 2 3; do
+  for j in "${counts[@]}"; do
     rm -rf "$work/out"
     t0=${EPOCHREALTIME/./}
     "$PRISM" compile -q --no-cache -j "$j" -o "$work/out" "${large[@]}"
     t1=${EPOCHREALTIME/./}
-    runs+=("$(seconds "$t0" "$t1")")
+    runs[$j]+="$(seconds "$t0" "$t1") "
   done
-  wall[$j]=$(median "${runs[@]}")
-  echo "[scaling] -j $j: ${runs[*]}" >&2
+done
+for j in "${counts[@]}"; do
+  # shellcheck disable=SC2086
+  wall[$j]=$(median ${runs[$j]})
+  echo "[scaling] -j $j: ${runs[$j]}" >&2
 done
 base_par=""
 if [[ $baseline == 1 ]]; then
@@ -65,7 +70,7 @@ variants=$("$PRISM" compile --no-cache --json -j "$max_jobs" -o "$work/out" "${l
   python3 -c 'import json,sys; print(sum(s["variants"] for s in json.load(sys.stdin)["shaders"]))')
 cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
 echo "Thread scaling, cold (\`--no-cache\`), the large set: ${#large[@]} shaders, $variants variants."
-echo "Machine: $(nproc) cores ($cpu), $(date -u +%Y-%m-%d). Median of 3 runs each."
+echo "Machine: $(nproc) cores ($cpu), $(date -u +%Y-%m-%d). Median of 3 rounds over all thread counts."
 echo
 echo "| threads | wall | speed-up over -j1 | efficiency |"
 echo "|---:|---:|---:|---:|"
