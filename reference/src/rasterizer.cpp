@@ -1,6 +1,7 @@
 #include "prism/reference/rasterizer.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -76,42 +77,39 @@ void rasterizeScreenTriangle(const ScreenVertex (&v)[3], int width, int height, 
   const int y0 = std::max(0, static_cast<int>(std::floor(minY - 0.5)));
   const int y1 = std::min(height - 1, static_cast<int>(std::ceil(maxY - 0.5)));
 
+  // Edge k's function at (px, py): positive inside, by the area it spans with the point.
+  auto edge = [&](int k, double px, double py) {
+    const ScreenVertex& a = v[k];
+    const ScreenVertex& b = v[(k + 1) % 3];
+    return ((b.x - a.x) * (py - a.y) - (b.y - a.y) * (px - a.x)) * orientation;
+  };
+  // Screen-space barycentrics at (px, py): vertex i is weighted by the edge opposite it.
+  auto barycentrics = [&](double px, double py, std::array<double, 3>& lambda) {
+    const double e[3] = {edge(0, px, py), edge(1, px, py), edge(2, px, py)};
+    const double total = e[0] + e[1] + e[2];
+    lambda = {e[1] / total, e[2] / total, e[0] / total};
+  };
+  const bool offsetAttributes = state.attributeOffset[0] != 0 || state.attributeOffset[1] != 0;
+
   Fragment f;
   f.frontFacing = front;
   for (int y = y0; y <= y1; ++y) {
     const double py = y + 0.5;
     for (int x = x0; x <= x1; ++x) {
       const double px = x + 0.5;
-      double e[3];
       bool inside = true;
       for (int k = 0; k < 3 && inside; ++k) {
-        const ScreenVertex& a = v[k];
-        const ScreenVertex& b = v[(k + 1) % 3];
-        e[k] = ((b.x - a.x) * (py - a.y) - (b.y - a.y) * (px - a.x)) * orientation;
-        inside = e[k] > 0 || (e[k] == 0 && topLeft[k]);
+        const double e = edge(k, px, py);
+        inside = e > 0 || (e == 0 && topLeft[k]);
       }
       if (!inside) continue;
-      // Screen-space barycentrics: vertex i is weighted by the edge opposite it.
-      const double total = e[0] + e[1] + e[2];
-      const double lambda[3] = {e[1] / total, e[2] / total, e[0] / total};
+      std::array<double, 3> lambda;
+      barycentrics(px, py, lambda);
       f.depth = lambda[0] * v[0].depth + lambda[1] * v[1].depth + lambda[2] * v[2].depth;
       // Attributes where state.attributeOffset moves the sample (coverage and depth stay the centre's).
-      double moved[3] = {lambda[0], lambda[1], lambda[2]};
-      if (state.attributeOffset[0] != 0 || state.attributeOffset[1] != 0) {
-        const double qx = px + state.attributeOffset[0], qy = py + state.attributeOffset[1];
-        double m[3];
-        for (int k = 0; k < 3; ++k) {
-          const ScreenVertex& a = v[k];
-          const ScreenVertex& b = v[(k + 1) % 3];
-          m[k] = ((b.x - a.x) * (qy - a.y) - (b.y - a.y) * (qx - a.x)) * orientation;
-        }
-        const double movedTotal = m[0] + m[1] + m[2];
-        moved[0] = m[1] / movedTotal;
-        moved[1] = m[2] / movedTotal;
-        moved[2] = m[0] / movedTotal;
-      }
+      if (offsetAttributes) barycentrics(px + state.attributeOffset[0], py + state.attributeOffset[1], lambda);
       double perspective[3], norm = 0;
-      for (int i = 0; i < 3; ++i) norm += perspective[i] = moved[i] * v[i].inverseW;
+      for (int i = 0; i < 3; ++i) norm += perspective[i] = lambda[i] * v[i].inverseW;
       f.x = x;
       f.y = y;
       for (int j = 0; j < 3; ++j) {
