@@ -42,6 +42,7 @@ add_executable(prism_unit_tests
   unit/content_hash_test.cpp
   unit/compile_test.cpp
   unit/compile_steps_test.cpp
+  unit/spirv_tools_test.cpp
   unit/task_pool_test.cpp
   unit/build_record_test.cpp
   unit/optional_declarations_test.cpp

@@ -1,8 +1,7 @@
 #include "prism/compiler/optional_declarations.h"
 
-#include <cctype>
-#include <set>
 #include <string_view>
+#include <unordered_set>
 #include <vector>
 
 namespace prism {
@@ -11,16 +10,17 @@ namespace {
 constexpr std::string_view kBegin = "prism_optional_begin";
 constexpr std::string_view kEnd = "prism_optional_end";
 
-bool identStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
-bool identChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+bool isDigit(char c) { return c >= '0' && c <= '9'; }
+bool identStart(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
+bool identChar(char c) { return identStart(c) || isDigit(c); }
 
 // One top-level declaration or function definition: [begin, end).
 struct Item {
   size_t begin = 0;
   size_t end = 0;
   bool optional = false;
-  std::string name;                    // what it declares (optional items only)
-  std::vector<std::string> referenced; // every identifier in it
+  std::string_view name;                    // what it declares (optional items only)
+  std::vector<std::string_view> referenced; // every identifier in it
 };
 
 struct Scan {
@@ -31,15 +31,15 @@ struct Scan {
 
 // The identifier before the first top-level `(`, `[`, `:`, `=`, `;` or `{`:
 // the name of `float4 _Time;`, `float4 unity_LightColor[8];`, `float f(...)`.
-std::string declaredName(std::string_view text) {
-  std::string last;
+std::string_view declaredName(std::string_view text) {
+  std::string_view last;
   for (size_t i = 0; i < text.size();) {
     const char c = text[i];
     if (c == '(' || c == '[' || c == ':' || c == '=' || c == ';' || c == '{') break;
     if (identStart(c)) {
       size_t j = i;
       while (j < text.size() && identChar(text[j])) ++j;
-      last = std::string(text.substr(i, j - i));
+      last = text.substr(i, j - i);
       i = j;
     } else {
       ++i;
@@ -48,15 +48,16 @@ std::string declaredName(std::string_view text) {
   return last;
 }
 
-std::vector<std::string> identifiers(std::string_view text) {
-  std::vector<std::string> out;
-  for (size_t i = 0; i < text.size();) {
+// Every identifier in `text`, or its first `most`.
+std::vector<std::string_view> identifiers(std::string_view text, size_t most = std::string_view::npos) {
+  std::vector<std::string_view> out;
+  for (size_t i = 0; i < text.size() && out.size() < most;) {
     if (identStart(text[i])) {
       size_t j = i;
       while (j < text.size() && identChar(text[j])) ++j;
-      out.emplace_back(text.substr(i, j - i));
+      out.push_back(text.substr(i, j - i));
       i = j;
-    } else if (std::isdigit(static_cast<unsigned char>(text[i]))) {
+    } else if (isDigit(text[i])) {
       while (i < text.size() && (identChar(text[i]) || text[i] == '.')) ++i;  // 1e-6, 0x1F, 2.0h
     } else {
       ++i;
@@ -68,8 +69,8 @@ std::vector<std::string> identifiers(std::string_view text) {
 // A function definition has a `(` before its first `{`; struct and cbuffer
 // bodies (even `cbuffer X : register(b0) {`) do not end an item at their `}`.
 bool isFunction(std::string_view text) {
-  const std::vector<std::string> words = identifiers(text);
-  if (!words.empty() && (words[0] == "struct" || words[0] == "cbuffer" || words[0] == "tbuffer")) return false;
+  const std::vector<std::string_view> first = identifiers(text, 1);
+  if (!first.empty() && (first[0] == "struct" || first[0] == "cbuffer" || first[0] == "tbuffer")) return false;
   const size_t brace = text.find('{');
   const size_t paren = text.find('(');
   return paren != std::string_view::npos && paren < brace;
@@ -160,7 +161,7 @@ std::string dropUnreachedOptionalDeclarations(const std::string& preprocessed, c
   const Scan s = scan(preprocessed);
   if (!s.ok) return preprocessed;
 
-  std::set<std::string> reached = {entryPoint};
+  std::unordered_set<std::string_view> reached = {entryPoint};
   std::vector<bool> kept(s.items.size(), false);
   for (size_t i = 0; i < s.items.size(); ++i) {
     if (s.items[i].optional) continue;

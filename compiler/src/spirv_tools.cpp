@@ -3,6 +3,7 @@
 #include <spirv-tools/libspirv.hpp>
 #include <spirv-tools/optimizer.hpp>
 
+#include <string_view>
 #include <unordered_set>
 
 namespace prism {
@@ -14,26 +15,57 @@ constexpr spv_target_env kTarget = SPV_ENV_VULKAN_1_0;
 // 16-byte register: Unity's UnityTerrain block has one at offset 196), which
 // is Vulkan's relaxed block layout: core in Vulkan 1.1, which the runtime
 // requires (VK_KHR_relaxed_block_layout before).
-spvtools::ValidatorOptions validatorOptions() {
+//
+// Friendly names (%_Color rather than %42) take a third of a validation, a
+// pass over the whole module to name every id, and only a message shows them:
+// modules are validated without them, and one that fails again with them.
+spvtools::ValidatorOptions validatorOptions(bool friendlyNames) {
   spvtools::ValidatorOptions options;
   options.SetRelaxBlockLayout(true);
+  options.SetFriendlyNames(friendlyNames);
   return options;
 }
 
+// Appends one message of SPIRV-Tools' to `messages`, a line (or, for a
+// validation problem, its two lines) each, without a newline at the end.
+void appendMessage(std::string& messages, std::string_view text) {
+  while (!text.empty() && text.back() == '\n') text.remove_suffix(1);
+  if (!messages.empty()) messages += '\n';
+  messages += text;
+}
+
+// Each problem spirv-val finds, in friendly names; empty when the module is valid.
+std::string validationProblems(const std::vector<uint32_t>& spirv) {
+  spvtools::SpirvTools tools(kTarget);
+  std::string messages;
+  tools.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t&, const char* text) {
+    appendMessage(messages, text);
+  });
+  if (tools.Validate(spirv.data(), spirv.size(), validatorOptions(true))) return "";
+  return messages.empty() ? "unknown error" : messages;
+}
+
+// Whether the optimizer validates the module it is given first. The strip's
+// input need not be checked again: the optimizer made it from a module it had
+// validated, and the stripped module is validated next (validateSpirv).
+enum class InputCheck { Validate, AlreadyValid };
+
 std::optional<std::vector<uint32_t>> run(spvtools::Optimizer& optimizer, const std::vector<uint32_t>& spirv,
-                                         const char* what, const SourceLocation& where, DiagnosticList& diagnostics) {
+                                         InputCheck check, const char* what, const SourceLocation& where,
+                                         DiagnosticList& diagnostics) {
   std::string messages;
   optimizer.SetMessageConsumer([&](spv_message_level_t level, const char*, const spv_position_t&, const char* text) {
-    if (level <= SPV_MSG_ERROR) messages += std::string(text) + "\n";
+    if (level <= SPV_MSG_ERROR) appendMessage(messages, text);
   });
   std::vector<uint32_t> out;
   spvtools::OptimizerOptions options;
-  options.set_validator_options(validatorOptions());
-  if (!optimizer.Run(spirv.data(), spirv.size(), &out, options) || !messages.empty()) {
-    diagnostics.error(where, std::string(what) + " failed: " + (messages.empty() ? "unknown error" : messages));
-    return std::nullopt;
-  }
-  return out;
+  options.set_run_validator(check == InputCheck::Validate);
+  options.set_validator_options(validatorOptions(false));
+  if (optimizer.Run(spirv.data(), spirv.size(), &out, options) && messages.empty()) return out;
+  if (check == InputCheck::Validate)
+    if (std::string named = validationProblems(spirv); !named.empty()) messages = std::move(named);
+  diagnostics.error(where, std::string(what) + " failed: " + (messages.empty() ? "unknown error" : messages));
+  return std::nullopt;
 }
 
 // Every BuiltIn a module decorates a variable or a block member with.
@@ -74,7 +106,7 @@ std::optional<std::vector<uint32_t>> optimizeSpirv(const std::vector<uint32_t>& 
   optimizer.RegisterLegalizationPasses();
   if (level == OptimizationLevel::Size) optimizer.RegisterSizePasses();
   if (level == OptimizationLevel::Performance) optimizer.RegisterPerformancePasses();
-  return run(optimizer, spirv, "SPIR-V optimization", where, diagnostics);
+  return run(optimizer, spirv, InputCheck::Validate, "SPIR-V optimization", where, diagnostics);
 }
 
 std::optional<std::vector<uint32_t>> stripSpirv(const std::vector<uint32_t>& spirv, bool stripDebugInfo,
@@ -82,7 +114,7 @@ std::optional<std::vector<uint32_t>> stripSpirv(const std::vector<uint32_t>& spi
   spvtools::Optimizer optimizer(kTarget);
   optimizer.RegisterPass(spvtools::CreateStripReflectInfoPass());
   if (stripDebugInfo) optimizer.RegisterPass(spvtools::CreateStripDebugInfoPass());
-  return run(optimizer, spirv, "SPIR-V stripping", where, diagnostics);
+  return run(optimizer, spirv, InputCheck::AlreadyValid, "SPIR-V stripping", where, diagnostics);
 }
 
 std::optional<std::vector<uint32_t>> dropUnconsumedOutputs(const std::vector<uint32_t>& vertex,
@@ -96,18 +128,14 @@ std::optional<std::vector<uint32_t>> dropUnconsumedOutputs(const std::vector<uin
       .RegisterPass(spvtools::CreateAggressiveDCEPass())
       .RegisterPass(spvtools::CreateRemoveUnusedInterfaceVariablesPass())
       .RegisterPass(spvtools::CreateDeadVariableEliminationPass());
-  return run(optimizer, vertex, "Removing unconsumed vertex outputs", where, diagnostics);
+  return run(optimizer, vertex, InputCheck::Validate, "Removing unconsumed vertex outputs", where, diagnostics);
 }
 
 bool validateSpirv(const std::vector<uint32_t>& spirv, const SourceLocation& where, DiagnosticList& diagnostics) {
   spvtools::SpirvTools tools(kTarget);
-  std::string messages;
-  tools.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t&, const char* text) {
-    messages += std::string(text) + "\n";
-  });
-  if (tools.Validate(spirv.data(), spirv.size(), validatorOptions())) return true;
-  if (!messages.empty() && messages.back() == '\n') messages.pop_back();
-  diagnostics.error(where, "spirv-val rejected the SPIR-V: " + messages);
+  tools.SetMessageConsumer([](spv_message_level_t, const char*, const spv_position_t&, const char*) {});
+  if (tools.Validate(spirv.data(), spirv.size(), validatorOptions(false))) return true;
+  diagnostics.error(where, "spirv-val rejected the SPIR-V: " + validationProblems(spirv));
   return false;
 }
 

@@ -173,6 +173,32 @@ TEST(PrivatizeAssignedUniforms, TextThatOnlyReadsItsUniformsIsUnchanged) {
   EXPECT_EQ(pipeline::privatizeAssignedUniforms(taken), taken);
 }
 
+TEST(PrivatizeAssignedUniforms, ScalarVectorAndMatrixGlobalsGetACopyAndOtherTypesDoNot) {
+  const std::string in =
+      "float4x4 _M; min16float3 _H; float5 _Bad; int2x3 _I; float4x _Half;\n"
+      "void f() { _M = 0; _H = 1; _Bad = 2; _I = 3; _Half = 4; }\n";
+  EXPECT_EQ(pipeline::privatizeAssignedUniforms(in),
+            "float4x4 _M; static float4x4 _M_prism_private = _M; min16float3 _H; static min16float3 _H_prism_private = "
+            "_H; float5 _Bad; int2x3 _I; static int2x3 _I_prism_private = _I; float4x _Half;\n"
+            "void f() { _M_prism_private = 0; _H_prism_private = 1; _Bad = 2; _I_prism_private = 3; _Half = 4; }\n");
+}
+
+// ---- Unity's pragmas in preprocessed text -----------------------------------------
+
+TEST(BlankUnityPragmas, OnlyTheLinesOfPragmasUnityConsumesAreEmptied) {
+  EXPECT_EQ(pipeline::blankUnityPragmas("#pragma vertex vert\n"
+                                        "float x; #pragma fragment frag\n"
+                                        "  \t#pragma target 3.0\n"
+                                        "#pragma warning(disable : 3571)\n"
+                                        "#pragma multi_compile_fwdadd\n"
+                                        "#pragma surface surf Lambert"),
+            "\n"
+            "float x; #pragma fragment frag\n"
+            "\n"
+            "#pragma warning(disable : 3571)\n"
+            "\n");
+}
+
 TEST(UnityCompat, AUniformAFunctionWritesStillReceivesTheMaterialsValue) {
   DiagnosticList diagnostics;
   auto compiled = compileFixture("uniform-write.shader", diagnostics);

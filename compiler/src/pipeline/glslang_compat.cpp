@@ -1,9 +1,7 @@
 #include "prism/compiler/pipeline/glslang_compat.h"
 
 #include <algorithm>
-#include <cstring>
 #include <map>
-#include <regex>
 #include <set>
 #include <string_view>
 #include <vector>
@@ -25,9 +23,13 @@ bool isDigit(char c) { return c >= '0' && c <= '9'; }
 bool isIdentifierChar(char c) { return isIdentifierStart(c) || isDigit(c); }
 
 std::vector<Token> tokenize(const std::string& s) {
-  static const char* const kLongPunctuation[] = {"<<=", ">>=", "==", "!=", "<=", ">=", "+=", "-=", "*=", "/=", "%=",
-                                                 "&=",  "|=",  "^=", "++", "--", "::", "&&", "||", "<<", ">>", "->"};
+  static constexpr std::string_view kLongPunctuation[] = {"<<=", ">>=", "==", "!=", "<=", ">=", "+=", "-=",
+                                                          "*=",  "/=",  "%=", "&=", "|=", "^=", "++", "--",
+                                                          "::",  "&&",  "||", "<<", ">>", "->"};
+  // Every second character of those: most punctuation is followed by none of them.
+  static constexpr std::string_view kSecondCharacters = "<>=+-:&|";
   std::vector<Token> tokens;
+  tokens.reserve(s.size() / 4);
   size_t i = 0;
   bool lineStart = true;
   while (i < s.size()) {
@@ -61,10 +63,11 @@ std::vector<Token> tokenize(const std::string& s) {
                                 ((s[j] == '+' || s[j] == '-') && (s[j - 1] == 'e' || s[j - 1] == 'E'))))
           ++j;
         token.end = j;
-      } else {
-        for (const char* p : kLongPunctuation)
-          if (s.compare(i, std::char_traits<char>::length(p), p) == 0) {
-            token.end = i + std::char_traits<char>::length(p);
+      } else if (i + 1 < s.size() && kSecondCharacters.find(s[i + 1]) != std::string_view::npos) {
+        const std::string_view rest = std::string_view(s).substr(i, 3);
+        for (const std::string_view p : kLongPunctuation)
+          if (rest.substr(0, p.size()) == p) {
+            token.end = i + p.size();
             break;
           }
       }
@@ -83,10 +86,19 @@ struct UniformGlobal {
 
 // Scalar, vector and matrix types: the globals whose writes fxc's
 // backwards-compatible mode allows. Resources and structs are left alone.
-bool isNumericType(const std::string& type) {
-  static const std::regex numeric(
-      "(float|half|double|int|uint|bool|dword|min16float|min10float|min16int|min12int|min16uint)([1-4](x[1-4])?)?");
-  return std::regex_match(type, numeric);
+bool isNumericType(std::string_view type) {
+  static const std::set<std::string_view> kScalars = {"float",      "half",       "double",   "int",
+                                                      "uint",       "bool",       "dword",    "min16float",
+                                                      "min10float", "min16int",   "min12int", "min16uint"};
+  auto dimension = [](char c) { return c >= '1' && c <= '4'; };
+  // `float`, `float4`, `float4x4`: the shape is at most three characters long.
+  for (size_t shape = 0; shape <= 3 && shape < type.size(); ++shape) {
+    const std::string_view suffix = type.substr(type.size() - shape);
+    const bool shaped = shape == 0 || (shape == 1 && dimension(suffix[0])) ||
+                        (shape == 3 && dimension(suffix[0]) && suffix[1] == 'x' && dimension(suffix[2]));
+    if (shaped && kScalars.count(type.substr(0, type.size() - shape))) return true;
+  }
+  return false;
 }
 
 class Scan {
@@ -95,7 +107,7 @@ class Scan {
 
   std::string rewrite() {
     readTopLevel();
-    const std::set<std::string> written = writtenUniforms();
+    const std::set<std::string, std::less<>> written = writtenUniforms();
     if (written.empty()) return text_;
     // Edits by offset: renames inside bodies, copies after declarations.
     std::map<size_t, std::pair<size_t, std::string>> edits;
@@ -119,11 +131,11 @@ class Scan {
   }
 
  private:
-  std::string word(size_t t) const { return text_.substr(tokens_[t].begin, tokens_[t].end - tokens_[t].begin); }
-  bool is(size_t t, std::string_view what) const {
-    return t < tokens_.size() && std::string_view(text_).substr(tokens_[t].begin, tokens_[t].end - tokens_[t].begin) == what;
+  std::string_view word(size_t t) const {
+    return std::string_view(text_).substr(tokens_[t].begin, tokens_[t].end - tokens_[t].begin);
   }
-  static std::string copyName(const std::string& name) { return name + std::string(kPrivateSuffix); }
+  bool is(size_t t, std::string_view what) const { return t < tokens_.size() && word(t) == what; }
+  static std::string copyName(std::string_view name) { return std::string(name) + std::string(kPrivateSuffix); }
 
   // The token after the one that closes the bracket at `t`.
   size_t skipBalanced(size_t t) const {
@@ -166,8 +178,8 @@ class Scan {
 
   // `[qualifiers] type name[N] [: register] [= value], name2 ... ;` from `first` to the `;` at `end`.
   void readDeclaration(size_t first, size_t end) {
-    static const std::set<std::string> kNotUniform = {"static", "const", "groupshared", "typedef", "struct"};
-    static const std::set<std::string> kQualifiers = {"uniform",      "extern",  "volatile", "row_major",
+    static const std::set<std::string_view> kNotUniform = {"static", "const", "groupshared", "typedef", "struct"};
+    static const std::set<std::string_view> kQualifiers = {"uniform",      "extern",  "volatile", "row_major",
                                                       "column_major", "precise", "shared",   "snorm",
                                                       "unorm"};
     size_t t = first;
@@ -176,9 +188,9 @@ class Scan {
       if (!kQualifiers.count(word(t))) return;  // a resource, struct or unknown type
     }
     if (t >= end || !isNumericType(word(t))) return;
-    const std::string type = word(t++);
+    const std::string type(word(t++));
     while (t < end && tokens_[t].identifier) {
-      const std::string name = word(t++);
+      const std::string name(word(t++));
       const size_t arrayStart = t;
       while (t < end && is(t, "[")) t = skipBalanced(t);
       UniformGlobal global{type, "", tokens_[end].end};
@@ -196,10 +208,10 @@ class Scan {
 
   // The globals some function body assigns to, increments or decrements,
   // whole or through a swizzle, member or index.
-  std::set<std::string> writtenUniforms() const {
-    static const std::set<std::string> kAssignments = {"=",  "+=", "-=", "*=",  "/=",  "%=", "&=",
+  std::set<std::string, std::less<>> writtenUniforms() const {
+    static const std::set<std::string_view> kAssignments = {"=",  "+=", "-=", "*=",  "/=",  "%=", "&=",
                                                        "|=", "^=", "<<=", ">>=", "++", "--"};
-    std::set<std::string> names;
+    std::set<std::string, std::less<>> names;
     for (const auto& [first, last] : bodies_)
       for (size_t t = first; t <= last; ++t) {
         if (!isUse(t) || !globals_.count(word(t))) continue;
@@ -211,7 +223,7 @@ class Scan {
           else break;
         }
         if (after <= last && kAssignments.count(word(after))) written = true;
-        if (written) names.insert(word(t));
+        if (written) names.emplace(word(t));
       }
     // A name the program already uses for the copy would clash: leave that global as glslang sees it.
     for (auto it = names.begin(); it != names.end();) {
@@ -227,7 +239,7 @@ class Scan {
   const std::string& text_;
   std::vector<Token> tokens_;
   std::vector<std::pair<size_t, size_t>> bodies_;  // first and last token
-  std::map<std::string, UniformGlobal> globals_;
+  std::map<std::string, UniformGlobal, std::less<>> globals_;
 };
 
 }  // namespace
@@ -247,27 +259,28 @@ std::string privatizeAssignedUniforms(const std::string& preprocessed) { return 
 
 std::string blankUnityPragmas(const std::string& preprocessed) {
   // The names as glslang writes them, glued to their first argument.
-  static const char* const consumed[] = {"multi_compile", "shader_feature", "skip_variants", "vertex", "fragment",
-                                         "target", "only_renderers", "exclude_renderers", "require",
-                                         "hardware_tier_variants", "surface"};
+  static constexpr std::string_view consumed[] = {"multi_compile", "shader_feature", "skip_variants", "vertex",
+                                                  "fragment", "target", "only_renderers", "exclude_renderers",
+                                                  "require", "hardware_tier_variants", "surface"};
+  const std::string_view text(preprocessed);
   std::string out;
-  out.reserve(preprocessed.size());
-  size_t start = 0;
-  while (start < preprocessed.size()) {
-    size_t end = preprocessed.find('\n', start);
-    if (end == std::string::npos) end = preprocessed.size();
-    const std::string_view line(preprocessed.data() + start, end - start);
-    const size_t hash = line.find_first_not_of(" \t");
-    bool blank = false;
-    if (hash != std::string_view::npos && line.compare(hash, 7, "#pragma") == 0) {
-      const size_t name = line.find_first_not_of(" \t", hash + 7);
-      for (const char* pragma : consumed)
-        blank |= name != std::string_view::npos && line.compare(name, std::strlen(pragma), pragma) == 0;
-    }
-    if (!blank) out.append(line);
-    if (end < preprocessed.size()) out += '\n';
-    start = end + 1;
+  out.reserve(text.size());
+  size_t copied = 0;  // text before this offset is in `out`
+  for (size_t hash = text.find("#pragma"); hash != std::string_view::npos; hash = text.find("#pragma", hash + 1)) {
+    const size_t lineStart = text.find_last_of('\n', hash) + 1;  // npos + 1 == 0 on the first line
+    if (text.substr(lineStart, hash - lineStart).find_first_not_of(" \t") != std::string_view::npos) continue;
+    const size_t lineEnd = std::min(text.find('\n', hash), text.size());
+    const std::string_view line = text.substr(hash, lineEnd - hash);
+    const size_t name = line.find_first_not_of(" \t", 7);
+    if (name == std::string_view::npos) continue;
+    const std::string_view rest = line.substr(name);
+    const bool blank = std::any_of(std::begin(consumed), std::end(consumed),
+                                   [&](std::string_view pragma) { return rest.substr(0, pragma.size()) == pragma; });
+    if (!blank) continue;
+    out.append(text.substr(copied, lineStart - copied));
+    copied = lineEnd;
   }
+  out.append(text.substr(copied));
   return out;
 }
 
