@@ -78,6 +78,16 @@ for j in "${counts[@]}"; do
   awk -v j="$j" -v w="${wall[$j]}" -v one="${wall[1]}" \
     'BEGIN { printf "| %d | %.2f s | %.1fx | %.0f%% |\n", j, w, one / w, 100 * one / w / j }'
 done
+# Each round's own -j 1 against its own -j N: on a machine whose speed drifts
+# between rounds, these ratios say more than the medians' ratio does.
+read -ra ones <<<"${runs[1]}"
+read -ra tops <<<"${runs[$max_jobs]}"
+round_efficiency=()
+for r in 0 1 2; do
+  round_efficiency+=("$(awk -v a="${ones[$r]}" -v b="${tops[$r]}" -v n="$max_jobs" 'BEGIN { printf "%.0f%%", 100 * a / b / n }')")
+done
+echo
+echo "Efficiency at $max_jobs threads within each round (its -j 1 over $max_jobs times its -j $max_jobs): ${round_efficiency[*]}."
 if [[ -n $base_par ]]; then
   echo
   awk -v n="$max_jobs" -v b="$base_par" -v w="${wall[$max_jobs]}" \
