@@ -15,10 +15,10 @@
 #include <nlohmann/json.hpp>
 
 #include "example_scenes.h"
-#include "golden_image.h"
+#include "golden_render.h"
+#include "prism/scene/png.h"
 #include "run_command.h"
 #include "unity_corpus.h"
-#include "prism/scene/png.h"
 
 namespace fs = std::filesystem;
 
@@ -42,19 +42,7 @@ TEST_P(Render, MatchesGoldenImageAndStatistics) {
   nlohmann::json stats = nlohmann::json::parse(r.out);
   EXPECT_EQ(stats["validationMessages"], nlohmann::json::array());
   stats.erase("device");  // the statistics must not depend on the machine
-  prism::DiagnosticList diagnostics;
-  auto actual = prism::scene::loadPng(out, diagnostics);
-  ASSERT_TRUE(actual);
-  if (prism::test::blessing()) {
-    fs::copy_file(out, full + ".expected.png", fs::copy_options::overwrite_existing);
-    prism::test::writeFile(full + ".expected.stats.json", stats.dump(2) + "\n");
-    return;
-  }
-  EXPECT_EQ(stats, nlohmann::json::parse(prism::test::readFileOrEmpty(full + ".expected.stats.json")));
-  auto expected = prism::scene::loadPng(full + ".expected.png", diagnostics);
-  ASSERT_TRUE(expected);
-  const prism::test::GoldenMatch match = prism::test::matchGoldenImage(*actual, *expected);
-  EXPECT_TRUE(match.matches) << match.summary;
+  prism::test::expectGoldenRender(out, full, &stats);
   fs::remove(out);
 }
 

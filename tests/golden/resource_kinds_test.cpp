@@ -15,10 +15,9 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "golden_image.h"
+#include "golden_render.h"
 #include "run_command.h"
 #include "temp_dir.h"
-#include "prism/scene/png.h"
 
 namespace fs = std::filesystem;
 
@@ -36,19 +35,7 @@ nlohmann::json renderMatchingGolden(const std::string& scene) {
   nlohmann::json stats = nlohmann::json::parse(r.out, nullptr, false);
   if (r.exitCode != 0 || stats.is_discarded()) return stats;
   EXPECT_EQ(stats["validationMessages"], nlohmann::json::array());
-  prism::DiagnosticList diagnostics;
-  auto actual = prism::scene::loadPng(out, diagnostics);
-  EXPECT_TRUE(actual);
-  if (!actual) return stats;
-  if (prism::test::blessing()) {
-    fs::copy_file(out, full + ".expected.png", fs::copy_options::overwrite_existing);
-    return stats;
-  }
-  auto expected = prism::scene::loadPng(full + ".expected.png", diagnostics);
-  EXPECT_TRUE(expected);
-  if (!expected) return stats;
-  const prism::test::GoldenMatch match = prism::test::matchGoldenImage(*actual, *expected);
-  EXPECT_TRUE(match.matches) << match.summary;
+  prism::test::expectGoldenRender(out, full);
   return stats;
 }
 

@@ -22,10 +22,9 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "golden_image.h"
+#include "golden_render.h"
 #include "run_command.h"
 #include "unity_corpus.h"
-#include "prism/scene/png.h"
 
 namespace fs = std::filesystem;
 
@@ -74,19 +73,7 @@ TEST_P(UnityScene, MatchesGoldenImageAndStatistics) {
     std::string file = diagnostic.value("file", "");
     if (file.rfind(*corpus + "/", 0) == 0) diagnostic["file"] = "UNITY" + file.substr(corpus->size());
   }
-  prism::DiagnosticList diagnostics;
-  auto actual = prism::scene::loadPng(out, diagnostics);
-  ASSERT_TRUE(actual);
-  if (prism::test::blessing()) {
-    fs::copy_file(out, full + ".expected.png", fs::copy_options::overwrite_existing);
-    prism::test::writeFile(full + ".expected.stats.json", stats.dump(2) + "\n");
-    return;
-  }
-  EXPECT_EQ(stats, nlohmann::json::parse(prism::test::readFileOrEmpty(full + ".expected.stats.json")));
-  auto expected = prism::scene::loadPng(full + ".expected.png", diagnostics);
-  ASSERT_TRUE(expected);
-  const prism::test::GoldenMatch match = prism::test::matchGoldenImage(*actual, *expected);
-  EXPECT_TRUE(match.matches) << match.summary;
+  prism::test::expectGoldenRender(out, full, &stats);
   fs::remove(out);
 }
 
