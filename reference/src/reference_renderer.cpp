@@ -483,8 +483,25 @@ std::optional<ReferenceImage> renderReference(const scene::Scene& scene, const s
   return renderReference(scene, tutorial, options, diagnostics);
 }
 
-std::optional<ReferenceImage> renderReference(const scene::Scene& scene, const std::vector<ReferenceMaterial>& materials,
-                                              const ReferenceOptions& options, DiagnosticList& diagnostics) {
+struct LoadedReferenceScene::Parts {
+  const scene::Scene& scene;
+  const std::vector<ReferenceMaterial>& materials;
+  std::vector<LightSource> lights;
+  std::vector<int> slot;  // per scene light, its index in `lights`; -1 when disabled
+  std::vector<scene::Mesh> meshes;
+  std::vector<size_t> order;  // the objects in the order they are drawn
+  std::optional<ReferenceProbe> probe;
+  std::optional<ReferenceSkybox> skybox;
+};
+
+LoadedReferenceScene::LoadedReferenceScene(std::unique_ptr<const Parts> parts) : parts_(std::move(parts)) {}
+LoadedReferenceScene::LoadedReferenceScene(LoadedReferenceScene&&) noexcept = default;
+LoadedReferenceScene& LoadedReferenceScene::operator=(LoadedReferenceScene&&) noexcept = default;
+LoadedReferenceScene::~LoadedReferenceScene() = default;
+
+std::optional<LoadedReferenceScene> LoadedReferenceScene::load(const scene::Scene& scene,
+                                                               const std::vector<ReferenceMaterial>& materials,
+                                                               DiagnosticList& diagnostics) {
   if (materials.size() != scene.objects.size()) {
     diagnostics.error({scene.file, 0, 0}, "the reference needs one material per object");
     return std::nullopt;
@@ -493,29 +510,29 @@ std::optional<ReferenceImage> renderReference(const scene::Scene& scene, const s
     diagnostics.error({scene.file, 0, 0}, "the image is empty");
     return std::nullopt;
   }
-  std::vector<LightSource> lights;
-  std::vector<int> slot(scene.lights.size(), -1);
+  auto parts = std::make_unique<Parts>(Parts{scene, materials});
+  parts->slot.assign(scene.lights.size(), -1);
   for (size_t i = 0; i < scene.lights.size(); ++i) {
     if (!scene.lights[i].enabled) continue;
     auto source = LightSource::create(scene.lights[i], diagnostics);
     if (!source) return std::nullopt;
-    slot[i] = static_cast<int>(lights.size());
-    lights.push_back(std::move(*source));
+    parts->slot[i] = static_cast<int>(parts->lights.size());
+    parts->lights.push_back(std::move(*source));
   }
-  std::vector<scene::Mesh> meshes;
   for (const scene::Object& object : scene.objects) {
     auto mesh = scene::objectMesh(object, diagnostics);
     if (!mesh) return std::nullopt;
-    meshes.push_back(std::move(*mesh));
+    parts->meshes.push_back(std::move(*mesh));
   }
   // By queue; the opaque queues (up to 2500) front to back, the later ones
   // back to front, as Unity's forward renderer sorts them.
   std::vector<double> distance(scene.objects.size());
   for (size_t i = 0; i < scene.objects.size(); ++i) {
-    const scene::Bounds b = transformBounds(meshBounds(meshes[i]), scene.objects[i].localToWorld());
+    const scene::Bounds b = transformBounds(meshBounds(parts->meshes[i]), scene.objects[i].localToWorld());
     distance[i] = scene::sortDistance(scene, b.center);
   }
-  std::vector<size_t> order(scene.objects.size());
+  std::vector<size_t>& order = parts->order;
+  order.resize(scene.objects.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
     const int qa = materials[a].queue, qb = materials[b].queue;
@@ -523,10 +540,8 @@ std::optional<ReferenceImage> renderReference(const scene::Scene& scene, const s
     return qa <= 2500 ? distance[a] < distance[b] : distance[a] > distance[b];
   });
 
-  std::optional<ReferenceProbe> probe;
   for (const ReferenceMaterial& m : materials)
-    if (m.model == ShadingModel::UnityStandard || m.model == ShadingModel::UnityStandardSpecular) probe.emplace(scene);
-  std::optional<ReferenceSkybox> skybox;
+    if (m.model == ShadingModel::UnityStandard || m.model == ShadingModel::UnityStandardSpecular) parts->probe.emplace(scene);
   if (scene.skybox) {
     const auto name = scene::declaredShaderName(scene.skybox->shader, diagnostics);
     if (!name) return std::nullopt;
@@ -534,12 +549,25 @@ std::optional<ReferenceImage> renderReference(const scene::Scene& scene, const s
     if (referenceDrawsSkybox(shader)) {
       auto textures = scene::loadSkyboxTextures(scene, *scene.skybox, shader, diagnostics);
       if (!textures) return std::nullopt;
-      skybox = ReferenceSkybox{shader, std::move(*textures)};
+      parts->skybox = ReferenceSkybox{shader, std::move(*textures)};
     }
   }
-  ReferenceFrame frame(scene, options, lights, slot, probe ? &*probe : nullptr, skybox ? &*skybox : nullptr);
-  for (size_t i : order) frame.drawObject(i, meshes[i], materials[i]);
+  return LoadedReferenceScene(std::move(parts));
+}
+
+ReferenceImage LoadedReferenceScene::render(const ReferenceOptions& options) const {
+  const Parts& p = *parts_;
+  ReferenceFrame frame(p.scene, options, p.lights, p.slot, p.probe ? &*p.probe : nullptr,
+                       p.skybox ? &*p.skybox : nullptr);
+  for (size_t i : p.order) frame.drawObject(i, p.meshes[i], p.materials[i]);
   return frame.take();
+}
+
+std::optional<ReferenceImage> renderReference(const scene::Scene& scene, const std::vector<ReferenceMaterial>& materials,
+                                              const ReferenceOptions& options, DiagnosticList& diagnostics) {
+  const std::optional<LoadedReferenceScene> loaded = LoadedReferenceScene::load(scene, materials, diagnostics);
+  if (!loaded) return std::nullopt;
+  return loaded->render(options);
 }
 
 }  // namespace prism::reference

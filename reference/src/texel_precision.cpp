@@ -8,11 +8,8 @@
 
 namespace prism::reference {
 
-std::optional<std::vector<float>> texelPrecisionAllowance(const scene::Scene& scene,
-                                                          const std::vector<ReferenceMaterial>& materials,
-                                                          const ReferenceOptions& options,
-                                                          const ReferenceImage& reference, int subTexelBits,
-                                                          DiagnosticList& diagnostics) {
+std::vector<float> texelPrecisionAllowance(const LoadedReferenceScene& scene, const ReferenceOptions& options,
+                                           const ReferenceImage& reference, int subTexelBits) {
   // The four ways a GPU's sample may move: along u and v by a sub-texel step,
   // across x and y by a sub-pixel step.
   const double texelStep = std::ldexp(1.0, -std::max(subTexelBits, 0));
@@ -27,10 +24,8 @@ std::optional<std::vector<float>> texelPrecisionAllowance(const scene::Scene& sc
         moved.texelShift[axis] += sign * texelStep;
       else
         moved.attributeOffset[axis - 2] += sign * pixelStep;
-      const std::optional<ReferenceImage> image = renderReference(scene, materials, moved, diagnostics);
-      if (!image) return std::nullopt;
       // The moved reference as a GPU frame against the reference: its error per pixel.
-      const ReferenceComparison change = compareWithReference(asTargetImage(*image), reference, {0, false});
+      const ReferenceComparison change = compareWithReference(asTargetImage(scene.render(moved)), reference, {0, false});
       for (size_t i = 0; i < pixels; ++i) alongAxis[i] = std::max(alongAxis[i], change.errorSteps[i]);
     }
     for (size_t i = 0; i < pixels; ++i) allowance[i] += alongAxis[i];

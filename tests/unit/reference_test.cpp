@@ -478,16 +478,16 @@ TEST(ReferenceTexelPrecision, TheAllowanceIsTheRampsChangeUnderSubTexelAndSubPix
   s.objects.push_back(quad);
   const std::vector<ReferenceMaterial> materials{unlitTexture(picture)};
   DiagnosticList d;
-  const auto image = renderReference(s, materials, {}, d);
-  ASSERT_TRUE(image);
-  const auto allowance = texelPrecisionAllowance(s, materials, {}, *image, 8, d);
-  ASSERT_TRUE(allowance);
+  const auto loaded = LoadedReferenceScene::load(s, materials, d);
+  ASSERT_TRUE(loaded);
+  const ReferenceImage image = loaded->render({});
+  const std::vector<float> allowance = texelPrecisionAllowance(*loaded, {}, image, 8);
   // Texel space x = pixel / 2 − 0.25: pixels 0, 3, 4 and 7 lie between a black and a white texel (7 and 0 by repeat).
   const double ramp = 255.0 / 256 + 255.0 / 512;  // a 1/256-texel move, plus a 1/256-pixel move of 1/512 texel
   for (int y = 0; y < kPixels; ++y)
     for (int x = 0; x < kPixels; ++x) {
       const bool between = x == 0 || x == 3 || x == 4 || x == 7;
-      EXPECT_NEAR((*allowance)[static_cast<size_t>(y) * kPixels + x], between ? ramp : 0.0, 1e-4) << x << "," << y;
+      EXPECT_NEAR(allowance[static_cast<size_t>(y) * kPixels + x], between ? ramp : 0.0, 1e-4) << x << "," << y;
     }
 }
 

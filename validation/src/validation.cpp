@@ -328,25 +328,26 @@ ValidationCase Validator::runCase(const scene::Scene& scene, const std::string& 
     materials.push_back(std::move(*m));
   }
   DiagnosticList referenceDiagnostics;
-  const auto ref = reference::renderReference(scene, materials, {}, referenceDiagnostics);
+  const auto loaded = reference::LoadedReferenceScene::load(scene, materials, referenceDiagnostics);
   for (const Diagnostic& d : referenceDiagnostics)
     if (d.severity == Severity::Error) c.failures.push_back("reference: " + d.message);
-  if (!ref) return c;
+  if (!loaded) return c;
+  const reference::ReferenceImage ref = loaded->render({});
 
-  reference::ReferenceComparison diff = reference::compareWithReference(gpu->image, *ref, {options_.thresholdSteps, true});
+  reference::ReferenceComparison diff = reference::compareWithReference(gpu->image, ref, {options_.thresholdSteps, true});
   bool allowed = false;
   if (c.standardModel && diff.metrics.overThreshold > 0) {
     // Over the threshold somewhere: allow each pixel what the device's
     // sub-texel precision may move it by (texel_precision.h), and compare again.
-    const auto allowance = reference::texelPrecisionAllowance(
-        scene, materials, {}, *ref, static_cast<int>(gpu->subTexelPrecisionBits), referenceDiagnostics);
-    if (allowance) diff = reference::compareWithReference(gpu->image, *ref, {options_.thresholdSteps, true, &*allowance});
-    allowed = allowance.has_value();
+    const std::vector<float> allowance =
+        reference::texelPrecisionAllowance(*loaded, {}, ref, static_cast<int>(gpu->subTexelPrecisionBits));
+    diff = reference::compareWithReference(gpu->image, ref, {options_.thresholdSteps, true, &allowance});
+    allowed = true;
   }
   c.metrics = diff.metrics;
-  c.coveredPixels = ref->coverage.coveredPixels();
+  c.coveredPixels = ref.coverage.coveredPixels();
   c.gpu = reference::displayImage(gpu->image, scene.colorSpace);
-  c.reference = reference::displayImage(*ref);
+  c.reference = reference::displayImage(ref);
   c.heatMap = heatMap(diff, options_.thresholdSteps);
 
   const reference::ComparisonMetrics& m = c.metrics;
@@ -365,7 +366,7 @@ ValidationCase Validator::runCase(const scene::Scene& scene, const std::string& 
     const Vec4 clear = scene.camera.background;
     size_t drawn = 0;
     for (size_t i = 0; i < pixels; ++i) {
-      if (ref->coverage.object[i] < 0) continue;
+      if (ref.coverage.object[i] < 0) continue;
       const float* g = &gpu->image.pixels[i * 4];
       const double bg[3] = {clear.x, clear.y, clear.z};
       for (int k = 0; k < 3; ++k)

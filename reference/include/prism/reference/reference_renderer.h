@@ -21,6 +21,7 @@
 //    difference to the same model is what the approximations cost.
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -84,6 +85,30 @@ struct ReferenceImage {
 // standard model. Null with diagnostics when a mesh or a cookie cannot be read.
 std::optional<ReferenceImage> renderReference(const scene::Scene& scene, const std::vector<StandardMaterial>& materials,
                                               const ReferenceOptions& options, DiagnosticList& diagnostics);
+
+// A scene's meshes, lights (their cookies), reflection probe and skybox,
+// read once, with the order its objects are drawn in: a scene drawn several
+// times (texel_precision.h) reads its files once. It refers to the scene and
+// the materials it was loaded with, which must outlive it.
+class LoadedReferenceScene {
+ public:
+  // `materials[i]` is scene.objects[i]'s. Null with diagnostics when a mesh, a
+  // cookie or a skybox texture cannot be read.
+  static std::optional<LoadedReferenceScene> load(const scene::Scene& scene,
+                                                  const std::vector<ReferenceMaterial>& materials,
+                                                  DiagnosticList& diagnostics);
+  LoadedReferenceScene(LoadedReferenceScene&&) noexcept;
+  LoadedReferenceScene& operator=(LoadedReferenceScene&&) noexcept;
+  ~LoadedReferenceScene();
+
+  // The frame as renderReference below draws it.
+  ReferenceImage render(const ReferenceOptions& options) const;
+
+ private:
+  struct Parts;
+  explicit LoadedReferenceScene(std::unique_ptr<const Parts> parts);
+  std::unique_ptr<const Parts> parts_;
+};
 
 // Each object in its own model (unity_material.h): the tutorial's, Unity's
 // Standard (ForwardBase and ForwardAdd, as above, with Unity 5.4's formulas

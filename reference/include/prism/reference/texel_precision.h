@@ -16,21 +16,15 @@
 // signs, summed over the four. It goes through whatever the model does with
 // the texel (lighting, cutout, blending, fog), so it holds for every family.
 
-#include <optional>
 #include <vector>
 
-#include "prism/diagnostics/diagnostic.h"
 #include "prism/reference/reference_renderer.h"
 
 namespace prism::reference {
 
-// Per pixel of `reference` (drawn from the same scene, materials and
-// options; options.subpixelBits is the device's), its allowance; nullopt with
-// diagnostics when a moved reference cannot be drawn.
-std::optional<std::vector<float>> texelPrecisionAllowance(const scene::Scene& scene,
-                                                          const std::vector<ReferenceMaterial>& materials,
-                                                          const ReferenceOptions& options,
-                                                          const ReferenceImage& reference, int subTexelBits,
-                                                          DiagnosticList& diagnostics);
+// Per pixel of `reference` (drawn from `scene` with the same options;
+// options.subpixelBits is the device's), its allowance.
+std::vector<float> texelPrecisionAllowance(const LoadedReferenceScene& scene, const ReferenceOptions& options,
+                                           const ReferenceImage& reference, int subTexelBits);
 
 }  // namespace prism::reference
