@@ -540,8 +540,11 @@ std::optional<LoadedReferenceScene> LoadedReferenceScene::load(const scene::Scen
     return qa <= 2500 ? distance[a] < distance[b] : distance[a] > distance[b];
   });
 
-  for (const ReferenceMaterial& m : materials)
-    if (m.model == ShadingModel::UnityStandard || m.model == ShadingModel::UnityStandardSpecular) parts->probe.emplace(scene);
+  // One probe for the scene, however many Standard materials read it.
+  if (std::any_of(materials.begin(), materials.end(), [](const ReferenceMaterial& m) {
+        return m.model == ShadingModel::UnityStandard || m.model == ShadingModel::UnityStandardSpecular;
+      }))
+    parts->probe.emplace(scene);
   if (scene.skybox) {
     const auto name = scene::declaredShaderName(scene.skybox->shader, diagnostics);
     if (!name) return std::nullopt;
